@@ -1,0 +1,133 @@
+#pragma once
+/// \file
+/// \brief Spheres in structure-of-arrays storage.
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "pipedem/core/errors.hpp"
+#include "pipedem/core/types.hpp"
+
+namespace pipedem::dem {
+
+/// \brief Spheres in structure of arrays: one Eigen column per particle for vectors.
+///
+/// Any size distribution. Particles may be reordered (for memory locality); `id` is permanent
+/// and keys contact histories across reorderings.
+struct ParticleSet {
+  Mat3X position_m;        ///< centre [m]
+  Mat3X velocity_mps;      ///< [m/s]
+  Mat3X spin_radps;        ///< angular velocity [rad/s]
+  Mat3X force_n;           ///< total force of the last evaluation [N]
+  Mat3X torque_nm;         ///< total torque of the last evaluation [N m]
+  VecX radius_m;           ///< [m]
+  VecX mass_kg;            ///< [kg]
+  VecX inertia_kgm2;       ///< moment of inertia of a solid sphere, 2/5 m r^2 [kg m^2]
+  std::vector<std::uint16_t> material;  ///< material index (user-defined meaning)
+  std::vector<id_t> id;                 ///< permanent id
+
+  std::size_t size() const { return static_cast<std::size_t>(radius_m.size()); }
+
+  /// \brief Append a solid sphere. Throws input_error on a non-positive radius or density or a
+  /// non-finite position or velocity.
+  id_t add(const Vec3& position, double radius_m_, double density_kgm3, const Vec3& velocity = Vec3::Zero(),
+           std::uint16_t material_index = 0) {
+    check::positive("particle.radius_m", radius_m_);
+    check::positive("particle.density_kgm3", density_kgm3);
+    for (int k = 0; k < 3; ++k) check::finite("particle.position_m", position[k]);
+    for (int k = 0; k < 3; ++k) check::finite("particle.velocity_mps", velocity[k]);
+    const double m = density_kgm3 * 4.0 / 3.0 * pi * radius_m_ * radius_m_ * radius_m_;
+    return add_with_mass(position, radius_m_, m, velocity, material_index);
+  }
+
+  /// \brief Append a sphere of given mass (inertia of a solid sphere).
+  id_t add_with_mass(const Vec3& position, double radius, double mass, const Vec3& velocity = Vec3::Zero(),
+                     std::uint16_t material_index = 0) {
+    check::positive("particle.radius_m", radius);
+    check::positive("particle.mass_kg", mass);
+    for (int k = 0; k < 3; ++k) check::finite("particle.position_m", position[k]);
+    const auto n = static_cast<Eigen::Index>(size());
+    auto grow3 = [n](Mat3X& a) { a.conservativeResize(3, n + 1); };
+    grow3(position_m);
+    grow3(velocity_mps);
+    grow3(spin_radps);
+    grow3(force_n);
+    grow3(torque_nm);
+    radius_m.conservativeResize(n + 1);
+    mass_kg.conservativeResize(n + 1);
+    inertia_kgm2.conservativeResize(n + 1);
+    position_m.col(n) = position;
+    velocity_mps.col(n) = velocity;
+    spin_radps.col(n).setZero();
+    force_n.col(n).setZero();
+    torque_nm.col(n).setZero();
+    radius_m[n] = radius;
+    mass_kg[n] = mass;
+    inertia_kgm2[n] = 0.4 * mass * radius * radius;
+    material.push_back(material_index);
+    const id_t new_id = next_id_++;
+    id.push_back(new_id);
+    return new_id;
+  }
+
+  /// \brief Reserve storage for n particles (Eigen matrices are resized on add; this only
+  /// avoids repeated reallocation of the std::vectors).
+  void reserve(std::size_t n) {
+    material.reserve(n);
+    id.reserve(n);
+  }
+
+  /// \brief Reorder so that new index k holds old index order[k].
+  void permute(const std::vector<index_t>& order) {
+    const auto n = static_cast<Eigen::Index>(order.size());
+    auto p3 = [&](Mat3X& a) {
+      Mat3X b(3, n);
+      for (Eigen::Index k = 0; k < n; ++k) b.col(k) = a.col(order[k]);
+      a.swap(b);
+    };
+    auto p1 = [&](VecX& a) {
+      VecX b(n);
+      for (Eigen::Index k = 0; k < n; ++k) b[k] = a[order[k]];
+      a.swap(b);
+    };
+    p3(position_m);
+    p3(velocity_mps);
+    p3(spin_radps);
+    p3(force_n);
+    p3(torque_nm);
+    p1(radius_m);
+    p1(mass_kg);
+    p1(inertia_kgm2);
+    std::vector<std::uint16_t> mat(order.size());
+    std::vector<id_t> ids(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      mat[k] = material[order[k]];
+      ids[k] = id[order[k]];
+    }
+    material.swap(mat);
+    id.swap(ids);
+  }
+
+  /// \brief Index of the particle with permanent id `pid` (linear search: for tests and set-up).
+  index_t index_of(id_t pid) const {
+    for (std::size_t k = 0; k < id.size(); ++k)
+      if (id[k] == pid) return static_cast<index_t>(k);
+    throw input_error("particle id", static_cast<double>(pid), "an id of an existing particle");
+  }
+
+  double max_radius() const { return size() ? radius_m.maxCoeff() : 0.0; }
+  double min_radius() const { return size() ? radius_m.minCoeff() : 0.0; }
+
+  /// \brief Kinetic energy, translational plus rotational [J].
+  double kinetic_energy_j() const {
+    double e = 0.0;
+    for (std::size_t i = 0; i < size(); ++i)
+      e += 0.5 * mass_kg[i] * velocity_mps.col(i).squaredNorm() + 0.5 * inertia_kgm2[i] * spin_radps.col(i).squaredNorm();
+    return e;
+  }
+
+ private:
+  id_t next_id_ = 0;
+};
+
+}  // namespace pipedem::dem

@@ -1,0 +1,529 @@
+#pragma once
+/// \file
+/// \brief The DEM soil: particles, walls and contacts composed at compile time from policies.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pipedem/contact/concepts.hpp"
+#include "pipedem/contact/contact_list.hpp"
+#include "pipedem/contact/frictional_force.hpp"
+#include "pipedem/core/conventions.hpp"
+#include "pipedem/core/errors.hpp"
+#include "pipedem/core/none.hpp"
+#include "pipedem/dem/particle_set.hpp"
+#include "pipedem/integrate/concepts.hpp"
+#include "pipedem/integrate/critical_time_step.hpp"
+#include "pipedem/integrate/velocity_verlet.hpp"
+#include "pipedem/search/concepts.hpp"
+#include "pipedem/search/verlet_cells.hpp"
+#include "pipedem/walls/wall.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace pipedem::dem {
+
+namespace detail {
+template <class P>
+struct history_of {
+  using type = typename P::history_type;
+};
+template <>
+struct history_of<none> {
+  using type = none::history_type;
+};
+}  // namespace detail
+
+/// \brief How the time step is chosen and checked (REFERENCES.md, "Time steps").
+struct TimeStepSettings {
+  double time_step_s = 0.0;               ///< the step [s]; 0 = recommended_fraction * the estimate
+  double assumed_contacts = 6.0;          ///< contacts per particle assumed at set-up
+  double recommended_fraction = 0.2;      ///< a step above this fraction of the limit draws a warning
+  bool force = false;                     ///< run a step above the estimated limit anyway
+  bool recheck_at_rebuild = true;         ///< re-check against the actual contacts at each rebuild
+};
+
+/// \brief DEM soil composed from policies; `pipedem::none` in the Rolling, Cohesion or Periodic
+/// slot removes that physics at compile time.
+///
+/// Set the public members, add particles and walls, then call step() or run(): the first step
+/// validates everything (input_error names the field) and builds the contact list.
+/// One step: kick-drift, rebuild if some particle moved more than half the skin, pair forces into
+/// pair arrays in parallel, a per-particle gather in a fixed order, gravity, closing kick.
+template <contact::ContactLaw Law, class Rolling = none, integrate::Integrator Integrator = integrate::VelocityVerlet,
+          search::ContactSearch Search = search::VerletCells, class Cohesion = none, class Periodic = none>
+  requires contact::RollingResistance<Rolling> && contact::Cohesion<Cohesion>
+class Soil {
+ public:
+  static constexpr bool has_rolling = !is_none_v<Rolling>;
+  static constexpr bool has_cohesion = !is_none_v<Cohesion>;
+  static constexpr bool has_periodic = !is_none_v<Periodic>;
+  using law_type = Law;
+  using rolling_type = Rolling;
+  using integrator_type = Integrator;
+  using search_type = Search;
+  using cohesion_type = Cohesion;
+  using periodic_type = Periodic;
+
+  /// Everything one contact remembers from step to step.
+  struct History {
+    Vec3 spring_m = Vec3::Zero();  ///< tangential spring elongation
+    [[no_unique_address]] typename detail::history_of<Rolling>::type rolling{};
+    [[no_unique_address]] typename detail::history_of<Cohesion>::type bond{};
+  };
+  using contact_list_type = contact::ContactList<History>;
+
+  ParticleSet particles;
+  std::vector<walls::Wall> walls;
+  Law law{};                        ///< particle-particle
+  std::optional<Law> wall_law;      ///< particle-wall; the particle law if unset
+  [[no_unique_address]] Rolling rolling{};
+  [[no_unique_address]] Cohesion cohesion{};
+  [[no_unique_address]] Integrator integrator{};
+  Search search{};
+  [[no_unique_address]] Periodic periodic{};
+  Vec3 gravity_mps2 = conventions::gravity();
+  TimeStepSettings time_step{};
+  /// Where warnings go (a step above the recommended fraction of the limit, ...).
+  std::function<void(const std::string&)> warn = [](const std::string& s) { std::cerr << "pipedem: warning: " << s << '\n'; };
+
+  /// \brief Validate the scene, estimate the stable step, build the contacts and evaluate the
+  /// first forces. Called by the first step(); call it yourself to see errors early.
+  void prepare() {
+    static_assert(contact::check_contact_law<Law>());
+    static_assert(contact::check_rolling_resistance<Rolling>());
+    static_assert(contact::check_cohesion<Cohesion>());
+    static_assert(integrate::check_integrator<Integrator>());
+    static_assert(search::check_contact_search<Search>());
+    law.prepare();
+    if (!wall_law) wall_law = law;
+    wall_law->prepare();
+    if constexpr (has_rolling) rolling.prepare();
+    if constexpr (has_cohesion) cohesion.prepare();
+    if constexpr (requires { integrator.validate(); }) integrator.validate();
+    if constexpr (has_periodic) periodic.validate();
+    for (int k = 0; k < 3; ++k) check::finite("gravity_mps2", gravity_mps2[k]);
+    for (const auto& w : walls) w.validate();
+    check_particles();
+    if constexpr (requires { search.choose_skin(1.0); }) search.choose_skin(particles.max_radius());
+    check::non_negative("search.skin_m", search.skin_m());
+    if constexpr (has_periodic) {
+      const double need = 2.0 * (2.0 * particles.max_radius() + search.skin_m());
+      if (!(periodic.length_m() > need))
+        throw input_error("periodic length (hi_m - lo_m)", periodic.length_m(),
+                          "> 2 (2 r_max + skin) = " + std::to_string(need) + " m");
+    }
+    check::positive("time_step.assumed_contacts", time_step.assumed_contacts);
+    check::in_range("time_step.recommended_fraction", time_step.recommended_fraction, 1e-6, 1.0, "(0, 1]");
+    setup_limit_s_ = setup_time_step_limit();
+    if (time_step.time_step_s == 0.0) time_step.time_step_s = time_step.recommended_fraction * setup_limit_s_;
+    check::positive("time_step.time_step_s", time_step.time_step_s);
+    if (time_step.time_step_s > setup_limit_s_ && !time_step.force) {
+      std::ostringstream s;
+      s << "<= " << setup_limit_s_ << " s, the stable limit estimated for " << time_step.assumed_contacts
+        << " contacts per particle (set time_step.force to run anyway)";
+      throw input_error("time_step.time_step_s", time_step.time_step_s, s.str());
+    }
+    if (time_step.time_step_s > time_step.recommended_fraction * setup_limit_s_) {
+      std::ostringstream s;
+      s << "time step " << time_step.time_step_s << " s is " << time_step.time_step_s / setup_limit_s_
+        << " of the estimated stable limit " << setup_limit_s_ << " s (recommended at most "
+        << time_step.recommended_fraction << ")";
+      warn(s.str());
+    }
+    inv_mass_ = particles.mass_kg.cwiseInverse();
+    wall_reference_.assign(walls.size(), Vec3::Zero());
+    prepared_size_ = particles.size();
+    prepared_ = true;
+    rebuild();
+    compute_forces();
+  }
+
+  /// \brief Advance one step.
+  void step() {
+    if (!prepared_ || particles.size() != prepared_size_) prepare();
+    const double dt = time_step.time_step_s;
+    integrator.first_half(particles, dt);
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      walls[w].point_m += dt * walls[w].velocity_mps;
+      wall_travel_m_ = std::max(wall_travel_m_, (walls[w].point_m - wall_reference_[w]).norm());
+    }
+    ++steps_;
+    time_s_ += dt;
+    if (needs_rebuild()) rebuild();
+    compute_forces();
+    integrator.second_half(particles, dt);
+  }
+
+  /// Advance n steps.
+  void run(std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) step();
+  }
+
+  /// \brief Bond every contact now touching (cohesion policies only), as Yade's setCohesionNow.
+  void bond_contacts()
+    requires has_cohesion
+  {
+    if (!prepared_) prepare();
+    for (std::size_t q = 0; q < pp_.size(); ++q)
+      if (overlap_of(pp_.pairs[q]) > 0.0) pp_.history[q].bond = {true, false};
+  }
+
+  double time_s() const { return time_s_; }
+  std::size_t step_count() const { return steps_; }
+  std::size_t rebuild_count() const { return rebuilds_; }
+  int threads_used() const { return threads_used_; }
+  double dt_s() const { return time_step.time_step_s; }
+  /// The set-up estimate of the stable step [s] (assumed contacts).
+  double setup_time_step_limit_s() const { return setup_limit_s_; }
+  const contact_list_type& particle_contacts() const { return pp_; }
+  const contact_list_type& wall_contacts() const { return wp_; }
+
+  /// Particle-particle pairs now in contact (overlap > 0).
+  std::size_t touching_pairs() const {
+    std::size_t c = 0;
+    for (const auto& p : pp_.pairs) c += overlap_of(p) > 0.0;
+    return c;
+  }
+
+  /// The stable step of the current contacts, the smallest over particles [s].
+  double current_time_step_limit_s(index_t* worst = nullptr) const {
+    double best = std::numeric_limits<double>::infinity();
+    std::vector<integrate::ContactModes> modes;
+    for (index_t i = 0; i < particles.size(); ++i) {
+      modes.clear();
+      for (std::uint32_t e = pp_.gather_offsets[i]; e < pp_.gather_offsets[i + 1]; ++e) {
+        const auto& p = pp_.pairs[pp_.gather_entries[e] >> 1];
+        const index_t other = p.i == i ? p.j : p.i;
+        if (overlap_of(p) <= 0.0) continue;
+        modes.push_back(modes_of(law, i, particles.radius_m[other], inv_mass_[other],
+                                 1.0 / particles.inertia_kgm2[other], overlap_of(p)));
+      }
+      for (std::uint32_t e = wp_.gather_offsets[i]; e < wp_.gather_offsets[i + 1]; ++e) {
+        const auto& p = wp_.pairs[wp_.gather_entries[e] >> 1];
+        const double ov = walls[p.j].touch(particles.position_m.col(i), particles.radius_m[i]).overlap_m;
+        if (ov <= 0.0) continue;
+        modes.push_back(modes_of(*wall_law, i, std::numeric_limits<double>::infinity(), 0.0, 0.0, ov));
+      }
+      const double l = integrate::particle_limits(particles.mass_kg[i], particles.inertia_kgm2[i],
+                                                  particles.radius_m[i], modes).min();
+      if (l < best) {
+        best = l;
+        if (worst) *worst = i;
+      }
+    }
+    return best;
+  }
+
+ private:
+  void check_particles() const {
+    const auto& p = particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      check::positive("particle.radius_m", p.radius_m[k]);
+      check::positive("particle.mass_kg", p.mass_kg[k]);
+      for (int c = 0; c < 3; ++c) {
+        check::finite("particle.position_m", p.position_m(c, k));
+        check::finite("particle.velocity_mps", p.velocity_mps(c, k));
+        check::finite("particle.spin_radps", p.spin_radps(c, k));
+      }
+    }
+  }
+
+  double overlap_of(const contact::IndexPair& p) const {
+    Vec3 d = particles.position_m.col(p.i) - particles.position_m.col(p.j);
+    if constexpr (has_periodic) periodic.minimum_image(d);
+    return particles.radius_m[p.i] + particles.radius_m[p.j] - d.norm();
+  }
+
+  /// The time-step view of one contact of particle i (other body given by radius and inverses).
+  integrate::ContactModes modes_of(const Law& l, index_t i, double r_other, double inv_m_other, double inv_i_other,
+                                   double overlap) const {
+    const double ri = particles.radius_m[i];
+    contact::Coefficients k;
+    if (overlap > 0.0) {
+      contact::ContactPoint c{Vec3::UnitZ(), overlap, Vec3::Zero(), Vec3::Zero(), ri, r_other, inv_mass_[i], inv_m_other};
+      k = l.coefficients(c);
+    } else {
+      k = l.time_step_coefficients(ri, r_other, inv_mass_[i], inv_m_other);
+    }
+    integrate::ContactModes m;
+    m.kn = k.kn_tangent;
+    m.cn = k.cn;
+    m.kt = k.kt;
+    m.ct = k.ct;
+    if constexpr (has_rolling) {
+      m.kr = rolling.stiffness(k, ri, r_other);
+      m.cr = rolling.damping();
+    }
+    m.inv_mass_other = inv_m_other;
+    m.inv_inertia_other = inv_i_other;
+    m.radius_other = std::isfinite(r_other) ? r_other : 0.0;
+    return m;
+  }
+
+  /// Smallest stable step over the particles, each assumed to have `assumed_contacts` contacts with
+  /// its own twin (and, where there are walls, as many with a wall), with the actual laws.
+  double setup_time_step_limit() {
+    inv_mass_ = particles.mass_kg.cwiseInverse();
+    double best = std::numeric_limits<double>::infinity();
+    const auto n_assumed = static_cast<std::size_t>(std::ceil(time_step.assumed_contacts));
+    std::vector<integrate::ContactModes> modes;
+    for (index_t i = 0; i < particles.size(); ++i) {
+      const double r = particles.radius_m[i], m = particles.mass_kg[i], in = particles.inertia_kgm2[i];
+      if constexpr (requires { law.rayleigh_time_step_s(r, m); }) {
+        best = std::min(best, law.rayleigh_time_step_s(r, m));
+        continue;
+      }
+      modes.assign(n_assumed, modes_of(law, i, r, 1.0 / m, 1.0 / in, 0.0));
+      best = std::min(best, integrate::particle_limits(m, in, r, modes).min());
+      if (!walls.empty()) {
+        modes.assign(n_assumed, modes_of(*wall_law, i, std::numeric_limits<double>::infinity(), 0.0, 0.0, 0.0));
+        best = std::min(best, integrate::particle_limits(m, in, r, modes).min());
+      }
+    }
+    return best;
+  }
+
+  bool needs_rebuild() {
+    const auto n = static_cast<std::int64_t>(particles.size());
+    double max_sq = 0.0;
+    bool bad = false;
+#pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad)
+    for (std::int64_t k = 0; k < n; ++k) {
+      const auto i = static_cast<Eigen::Index>(k);
+      const double d = (particles.position_m.col(i) - reference_.col(i)).squaredNorm();
+      bad = bad || !std::isfinite(d) || !std::isfinite(particles.velocity_mps.col(i).squaredNorm());
+      max_sq = std::max(max_sq, d);
+    }
+    if (bad) report_non_finite();
+    return std::sqrt(max_sq) + wall_travel_m_ > 0.5 * search.skin_m() || search.skin_m() == 0.0;
+  }
+
+  [[noreturn]] void report_non_finite() const {
+    for (index_t i = 0; i < particles.size(); ++i)
+      if (!particles.position_m.col(i).allFinite() || !particles.velocity_mps.col(i).allFinite())
+        throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[i]),
+                                "position or velocity is no longer finite (time step too large for the contacts?)");
+    throw instability_error(steps_, time_s_, "a particle", "state is no longer finite");
+  }
+
+  search::SearchDomain domain() const {
+    search::SearchDomain d;
+    if constexpr (has_periodic) {
+      d.periodic_axis = Periodic::axis;
+      d.lo_m = periodic.lo_m;
+      d.hi_m = periodic.hi_m;
+    }
+    return d;
+  }
+
+  void rebuild() {
+    if constexpr (has_periodic)
+      for (index_t i = 0; i < particles.size(); ++i)
+        particles.position_m(Periodic::axis, i) = periodic.wrap(particles.position_m(Periodic::axis, i));
+    const double skin = search.skin_m();
+    search.find_pairs(particles, domain(), skin, candidates_);
+    fresh_.resize(candidates_.size());
+    fresh_keys_.resize(candidates_.size());
+    for (std::size_t q = 0; q < candidates_.size(); ++q) {
+      index_t i = candidates_[q].i, j = candidates_[q].j;
+      if (particles.id[i] > particles.id[j]) std::swap(i, j);  // orientation follows the ids
+      fresh_[q] = {i, j};
+      fresh_keys_[q] = contact::pair_key(particles.id[i], particles.id[j]);
+    }
+    if constexpr (has_cohesion)  // a bond holds its pair in the list however far it stretches
+      for (std::size_t q = 0; q < pp_.size(); ++q)
+        if (pp_.history[q].bond.bonded) {
+          fresh_.push_back(pp_.pairs[q]);
+          fresh_keys_.push_back(pp_.keys[q]);
+        }
+    pp_.rebuild(fresh_, fresh_keys_, particles.size(), true);
+    fresh_.clear();
+    fresh_keys_.clear();
+    if constexpr (has_cohesion)
+      for (std::size_t q = 0; q < wp_.size(); ++q)
+        if (wp_.history[q].bond.bonded) {
+          fresh_.push_back(wp_.pairs[q]);
+          fresh_keys_.push_back(wp_.keys[q]);
+        }
+    for (index_t i = 0; i < particles.size(); ++i)
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        if (walls[w].touch(particles.position_m.col(i), particles.radius_m[i] + skin).overlap_m > 0.0) {
+          fresh_.push_back({i, static_cast<index_t>(w)});
+          fresh_keys_.push_back(contact::pair_key(particles.id[i], static_cast<id_t>(w)));
+        }
+    wp_.rebuild(fresh_, fresh_keys_, particles.size(), false);
+    for (auto* a : {&pair_force_, &pair_torque_i_, &pair_torque_j_}) a->resize(3, static_cast<Eigen::Index>(pp_.size()));
+    wall_force_.resize(3, static_cast<Eigen::Index>(wp_.size()));
+    wall_torque_.resize(3, static_cast<Eigen::Index>(wp_.size()));
+    reference_ = particles.position_m;
+    for (std::size_t w = 0; w < walls.size(); ++w) wall_reference_[w] = walls[w].point_m;
+    wall_travel_m_ = 0.0;
+    ++rebuilds_;
+#if defined(_OPENMP)
+#pragma omp parallel
+#pragma omp single
+    threads_used_ = omp_get_num_threads();
+#endif
+    if (time_step.recheck_at_rebuild && !time_step.force && steps_ > 0) {
+      index_t worst = 0;
+      const double limit = current_time_step_limit_s(&worst);
+      if (time_step.time_step_s > limit) {
+        std::ostringstream s;
+        s << "time step " << time_step.time_step_s << " s is above the stable limit " << limit
+          << " s of its current contacts";
+        throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[worst]), s.str());
+      }
+    }
+  }
+
+  /// One particle-particle pair: force on i, torques on i and j, updated history.
+  void pair_kernel(std::size_t q, double dt, double min_fn) {
+    const auto [i, j] = pp_.pairs[q];
+    History& h = pp_.history[q];
+    const auto qi = static_cast<Eigen::Index>(q);
+    Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
+    if constexpr (has_periodic) periodic.minimum_image(d);
+    const double ri = particles.radius_m[i], rj = particles.radius_m[j];
+    const double rs = ri + rj, dist_sq = d.squaredNorm();
+    bool bonded = false;
+    if constexpr (has_cohesion) bonded = h.bond.bonded;
+    if (dist_sq >= rs * rs && !bonded) {
+      pair_force_.col(qi).setZero();
+      pair_torque_i_.col(qi).setZero();
+      pair_torque_j_.col(qi).setZero();
+      h = History{};
+      return;
+    }
+    const double dist = std::sqrt(dist_sq);
+    const Vec3 n = d / dist;
+    const double overlap = rs - dist;
+    const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;  // centre to contact point
+    const Vec3 wi = particles.spin_radps.col(i), wj = particles.spin_radps.col(j);
+    const Vec3 v = particles.velocity_mps.col(i) - particles.velocity_mps.col(j) - (li * wi + lj * wj).cross(n);
+    const contact::ContactPoint c{n, overlap, v, wi - wj, ri, rj, inv_mass_[i], inv_mass_[j]};
+    const contact::Coefficients k = law.coefficients(c);
+    contact::BondLimits bond{};
+    if constexpr (has_cohesion) {
+      if (!h.bond.bonded && !h.bond.broken && cohesion.bond_new_contacts && overlap > 0.0) h.bond.bonded = true;
+      bond = cohesion.limits(c, h.bond);
+    }
+    const auto r = contact::frictional_force(k, min_fn, c, h.spring_m, dt, bond);
+    if constexpr (has_cohesion)
+      if (r.bond_broken) h.bond = {false, true};
+    const Vec3 nxt = n.cross(r.tangential_n);
+    Vec3 ti = -li * nxt, tj = -lj * nxt;
+    if constexpr (has_rolling) {
+      const Vec3 m = rolling.moment(c, k, r.normal_n, h.rolling, dt);
+      ti += m;
+      tj -= m;
+    }
+    pair_force_.col(qi) = r.force_on_i_n;
+    pair_torque_i_.col(qi) = ti;
+    pair_torque_j_.col(qi) = tj;
+  }
+
+  /// One particle-wall pair.
+  void wall_kernel(std::size_t q, double dt, double min_fn) {
+    const auto [i, w] = wp_.pairs[q];
+    History& h = wp_.history[q];
+    const auto qi = static_cast<Eigen::Index>(q);
+    const walls::Wall& wall = walls[w];
+    const double ri = particles.radius_m[i];
+    const auto t = wall.touch(particles.position_m.col(i), ri);
+    bool bonded = false;
+    if constexpr (has_cohesion) bonded = h.bond.bonded;
+    if (t.overlap_m <= 0.0 && !bonded) {
+      wall_force_.col(qi).setZero();
+      wall_torque_.col(qi).setZero();
+      h = History{};
+      return;
+    }
+    const double li = t.lever_m;
+    const Vec3 wi = particles.spin_radps.col(i);
+    const Vec3 v = particles.velocity_mps.col(i) - li * wi.cross(t.normal) - wall.velocity_mps;
+    const contact::ContactPoint c{t.normal, t.overlap_m, v, wi, ri, std::numeric_limits<double>::infinity(),
+                                  inv_mass_[i], 0.0};
+    const contact::Coefficients k = wall_law->coefficients(c);
+    contact::BondLimits bond{};
+    if constexpr (has_cohesion) {
+      if (!h.bond.bonded && !h.bond.broken && cohesion.bond_new_contacts && t.overlap_m > 0.0) h.bond.bonded = true;
+      bond = cohesion.limits(c, h.bond);
+    }
+    const auto r = contact::frictional_force(k, min_fn, c, h.spring_m, dt, bond);
+    if constexpr (has_cohesion)
+      if (r.bond_broken) h.bond = {false, true};
+    Vec3 ti = -li * t.normal.cross(r.tangential_n);
+    if constexpr (has_rolling) ti += rolling.moment(c, k, r.normal_n, h.rolling, dt);
+    wall_force_.col(qi) = r.force_on_i_n;
+    wall_torque_.col(qi) = ti;
+  }
+
+  void compute_forces() {
+    const double dt = time_step.time_step_s;
+    const double min_fn = law.min_normal_force_n(), min_fn_wall = wall_law->min_normal_force_n();
+    const auto np = static_cast<std::int64_t>(pp_.size());
+    const auto nw = static_cast<std::int64_t>(wp_.size());
+    const auto n = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel
+    {
+#pragma omp for schedule(static) nowait
+      for (std::int64_t q = 0; q < np; ++q) pair_kernel(static_cast<std::size_t>(q), dt, min_fn);
+#pragma omp for schedule(static)
+      for (std::int64_t q = 0; q < nw; ++q) wall_kernel(static_cast<std::size_t>(q), dt, min_fn_wall);
+      // gather: each particle sums its pairs in the order of the gather table
+#pragma omp for schedule(static)
+      for (std::int64_t k = 0; k < n; ++k) {
+        const auto i = static_cast<Eigen::Index>(k);
+        Vec3 f = particles.mass_kg[i] * gravity_mps2;
+        Vec3 t = Vec3::Zero();
+        for (std::uint32_t e = pp_.gather_offsets[k]; e < pp_.gather_offsets[k + 1]; ++e) {
+          const std::uint32_t entry = pp_.gather_entries[e];
+          const auto q = static_cast<Eigen::Index>(entry >> 1);
+          if (entry & 1u) {
+            f -= pair_force_.col(q);
+            t += pair_torque_j_.col(q);
+          } else {
+            f += pair_force_.col(q);
+            t += pair_torque_i_.col(q);
+          }
+        }
+        for (std::uint32_t e = wp_.gather_offsets[k]; e < wp_.gather_offsets[k + 1]; ++e) {
+          const auto q = static_cast<Eigen::Index>(wp_.gather_entries[e] >> 1);
+          f += wall_force_.col(q);
+          t += wall_torque_.col(q);
+        }
+        particles.force_n.col(i) = f;
+        particles.torque_nm.col(i) = t;
+      }
+    }
+  }
+
+  bool prepared_ = false;
+  std::size_t prepared_size_ = 0;
+  std::size_t steps_ = 0, rebuilds_ = 0;
+  double time_s_ = 0.0;
+  double setup_limit_s_ = 0.0;
+  double wall_travel_m_ = 0.0;
+  int threads_used_ = 1;
+  VecX inv_mass_;
+  Mat3X reference_;
+  std::vector<Vec3> wall_reference_;
+  contact_list_type pp_, wp_;
+  std::vector<search::CandidatePair> candidates_;
+  std::vector<contact::IndexPair> fresh_;
+  std::vector<std::uint64_t> fresh_keys_;
+  Mat3X pair_force_, pair_torque_i_, pair_torque_j_, wall_force_, wall_torque_;
+};
+
+}  // namespace pipedem::dem

@@ -1,0 +1,9 @@
+#pragma once
+/// \file
+/// \brief Umbrella header: all of pipedem.
+#include "pipedem/contact.hpp"
+#include "pipedem/core.hpp"
+#include "pipedem/dem.hpp"
+#include "pipedem/integrate.hpp"
+#include "pipedem/search.hpp"
+#include "pipedem/walls.hpp"

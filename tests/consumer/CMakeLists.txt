@@ -1,0 +1,11 @@
+# A tiny downstream project: uses pipedem through find_package or add_subdirectory.
+cmake_minimum_required(VERSION 3.25)
+project(pipedem_consumer LANGUAGES CXX)
+set(MODE "find_package" CACHE STRING "find_package or add_subdirectory")
+if(MODE STREQUAL "add_subdirectory")
+  add_subdirectory(${PIPEDEM_SOURCE_DIR} pipedem)
+else()
+  find_package(pipedem 0.1 CONFIG REQUIRED)
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pipedem::pipedem)

@@ -1,0 +1,20 @@
+# Builds and runs tests/consumer against pipedem: MODE=find_package installs pipedem to a prefix
+# first; MODE=add_subdirectory uses the source tree directly.
+file(REMOVE_RECURSE ${WORK_DIR})
+set(consumer ${SOURCE_DIR}/tests/consumer)
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}")
+  endif()
+endfunction()
+if(MODE STREQUAL "find_package")
+  run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/pipedem -DPIPEDEM_BUILD_TESTS=OFF -DPIPEDEM_BUILD_EXAMPLES=OFF
+      -DPIPEDEM_BUILD_BENCH=OFF -DPIPEDEM_INSTALL=ON -DCMAKE_INSTALL_PREFIX=${WORK_DIR}/prefix)
+  run(${CMAKE_COMMAND} --install ${WORK_DIR}/pipedem)
+  run(${CMAKE_COMMAND} -S ${consumer} -B ${WORK_DIR}/build -DMODE=find_package -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+else()
+  run(${CMAKE_COMMAND} -S ${consumer} -B ${WORK_DIR}/build -DMODE=add_subdirectory -DPIPEDEM_SOURCE_DIR=${SOURCE_DIR})
+endif()
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${WORK_DIR}/build/consumer)
