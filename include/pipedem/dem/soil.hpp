@@ -33,13 +33,16 @@
 namespace pipedem::dem {
 
 namespace detail {
-template <class P>
+/// An empty history per slot: two empty members of one type could not share an address.
+template <int Slot>
+struct no_history {};
+template <class P, int Slot>
 struct history_of {
   using type = typename P::history_type;
 };
-template <>
-struct history_of<none> {
-  using type = none::history_type;
+template <int Slot>
+struct history_of<none, Slot> {
+  using type = no_history<Slot>;
 };
 }  // namespace detail
 
@@ -77,8 +80,8 @@ class Soil {
   /// Everything one contact remembers from step to step.
   struct History {
     Vec3 spring_m = Vec3::Zero();  ///< tangential spring elongation
-    [[no_unique_address]] typename detail::history_of<Rolling>::type rolling{};
-    [[no_unique_address]] typename detail::history_of<Cohesion>::type bond{};
+    [[no_unique_address]] typename detail::history_of<Rolling, 0>::type rolling{};
+    [[no_unique_address]] typename detail::history_of<Cohesion, 1>::type bond{};
   };
   using contact_list_type = contact::ContactList<History>;
 

@@ -1,0 +1,171 @@
+// The composed soil: histories carried across rebuilds, the same bits for any thread count, and
+// input validation before the first step.
+#include <doctest/doctest.h>
+
+#include <omp.h>
+
+#include <cstring>
+
+#include "../support/scenes.hpp"
+
+namespace soil_test {
+using namespace pipedem;
+
+template <class Search>
+using Frictional = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::VelocityVerlet, Search>;
+
+/// Bitwise equality of two matrices, reported as one bool (doctest would print them whole).
+bool same_bits(const Mat3X& a, const Mat3X& b) {
+  return a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(double) * 3 * a.cols()) == 0;
+}
+
+template <class SoilT>
+void configure(SoilT& soil) {
+  soil.law = {.normal_stiffness_npm = 5e4, .tangential_stiffness_npm = 1.5e4, .normal_damping_per_mass_ps = 3767,
+              .friction_coefficient = 0.5, .no_tension = false};
+  soil.rolling = {.stiffness_coefficient = 0.5, .moment_coefficient = 0.1};
+  soil.time_step.time_step_s = 2e-5;
+  soil.warn = [](const std::string&) {};
+}
+
+TEST_CASE("Verlet pairs with a skin give the same bits as a search at every step") {
+  // Brute force with no skin rebuilds every step, so its histories are carried by key at every
+  // step; the Verlet list keeps them in place between rebuilds. Zero forces of the extra
+  // candidate pairs add nothing, so the two runs must agree to the bit.
+  Frictional<search::BruteForce> every;
+  Frictional<search::VerletCells> verlet;
+  configure(every);
+  configure(verlet);
+  verlet.search.skin = 1e-3;
+  test::lattice(every, 5, 3e-3, 5e-3);
+  test::lattice(verlet, 5, 3e-3, 5e-3);
+  every.walls[0].velocity_mps = verlet.walls[0].velocity_mps = Vec3(0, 0.05, 0);  // shear the x-low wall
+  for (int k = 0; k < 10000; ++k) {
+    every.step();
+    verlet.step();
+  }
+  CHECK(verlet.rebuild_count() >= 3);
+  CHECK(verlet.rebuild_count() < every.rebuild_count() / 5);
+  CHECK(every.touching_pairs() > 100);
+  CHECK(same_bits(verlet.particles.position_m, every.particles.position_m));
+  CHECK(same_bits(verlet.particles.spin_radps, every.particles.spin_radps));
+}
+
+TEST_CASE("a periodic axis: the Verlet list agrees with a search at every step" * doctest::test_suite("slow")) {
+  using P = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::VelocityVerlet,
+                      search::BruteForce, none, walls::Periodic<0>>;
+  using V = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::VelocityVerlet,
+                      search::VerletCells, none, walls::Periodic<0>>;
+  P every;
+  V verlet;
+  configure(every);
+  configure(verlet);
+  verlet.search.skin = 1e-3;
+  const Vec3 box = test::lattice(every, 5, 3e-3, 5e-3, 1, false);
+  test::lattice(verlet, 5, 3e-3, 5e-3, 1, false);
+  for (auto* w : {&every.walls, &verlet.walls}) *w = walls::box(Vec3::Zero(), box, 0b011100);  // no x walls
+  every.periodic = verlet.periodic = {0.0, box.x()};
+  for (int k = 0; k < 1500; ++k) {
+    for (auto* p : {&every.particles, &verlet.particles}) p->velocity_mps.row(0).array() += 1e-4;  // drift across
+    every.step();
+    verlet.step();
+  }
+  // wrapping happens at different steps, so compare the minimum-image difference
+  double worst = 0;
+  for (index_t i = 0; i < every.particles.size(); ++i) {
+    Vec3 d = every.particles.position_m.col(i) - verlet.particles.position_m.col(i);
+    every.periodic.minimum_image(d);
+    worst = std::max(worst, d.norm());
+  }
+  CHECK(worst < 1e-9);
+}
+
+TEST_CASE("1 and 2 threads give the same bits over 1000 steps of 2e4 particles" * doctest::test_suite("slow")) {
+  auto run = [](int threads, int& used, std::size_t& rebuilds) {
+    omp_set_num_threads(threads);
+    Frictional<search::VerletCells> soil;
+    configure(soil);
+    soil.search.skin = 5e-4;
+    test::lattice(soil, 18, 4e-3, 5e-3);  // two lattices of 18 x 18 x 36, the second above the first
+    test::lattice(soil, 18, 4e-3, 5e-3, 2);
+    for (index_t i = soil.particles.size() / 2; i < soil.particles.size(); ++i) soil.particles.position_m(2, i) += 0.4;
+    soil.walls = walls::box(Vec3::Zero(), Vec3(0.2, 0.2, 1.0), 0b011111);
+    soil.run(1000);
+    used = soil.threads_used();
+    rebuilds = soil.rebuild_count();
+    return soil.particles;
+  };
+  int used1 = 0, used2 = 0;
+  std::size_t reb1 = 0, reb2 = 0;
+  const auto one = run(1, used1, reb1);
+  const auto two = run(2, used2, reb2);
+  omp_set_num_threads(omp_get_num_procs());
+  CHECK(one.size() >= 20000);
+  CHECK(used1 == 1);
+  CHECK(used2 == 2);
+  CHECK(reb1 >= 4);  // the first build and at least 3 rebuilds
+  CHECK(reb1 == reb2);
+  CHECK(same_bits(one.position_m, two.position_m));
+  CHECK(same_bits(one.velocity_mps, two.velocity_mps));
+  CHECK(same_bits(one.spin_radps, two.spin_radps));
+}
+
+template <class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const input_error& e) {
+    return e.what();
+  }
+  return "no input_error";
+}
+
+TEST_CASE("bad input throws input_error naming the field, its value and the allowed range") {
+  using S = dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::BruteForce>;
+  auto make = [] {
+    S s;
+    s.law = {.normal_stiffness_npm = 1e4, .friction_coefficient = 0.5};
+    s.particles.add(Vec3::Zero(), 0.01, 2500);
+    s.time_step.time_step_s = 1e-5;
+    s.warn = [](const std::string&) {};
+    return s;
+  };
+  CHECK(message_of([] { dem::ParticleSet p; p.add(Vec3::Zero(), -0.01, 2500); }) ==
+        "particle.radius_m = -0.01 is invalid; allowed: finite and > 0");
+  CHECK(message_of([] { dem::ParticleSet p; p.add(Vec3::Zero(), 0.0, 2500); }).find("particle.radius_m = 0") == 0);
+  CHECK(message_of([] { dem::ParticleSet p; p.add(Vec3::Zero(), 0.01, 0.0); }) ==
+        "particle.density_kgm3 = 0 is invalid; allowed: finite and > 0");
+  CHECK(message_of([] { dem::ParticleSet p; p.add(Vec3(std::nan(""), 0, 0), 0.01, 2500); }).find("particle.position_m = nan") == 0);
+  CHECK(message_of([&] { auto s = make(); s.law.friction_coefficient = -0.1; s.prepare(); }) ==
+        "linear_spring_dashpot.friction_coefficient = -0.1 is invalid; allowed: finite and >= 0");
+  CHECK(message_of([&] { auto s = make(); s.time_step.time_step_s = -1e-6; s.prepare(); }).find("time_step.time_step_s = -1e-06") == 0);
+  CHECK(message_of([&] { auto s = make(); s.particles.position_m(1, 0) = std::nan(""); s.prepare(); }).find("particle.position_m") == 0);
+  const std::string above = message_of([&] { auto s = make(); s.time_step.time_step_s = 1.0; s.prepare(); });
+  CHECK(above.find("time_step.time_step_s = 1 is invalid; allowed: <= ") == 0);
+  CHECK(above.find("stable limit") != std::string::npos);
+  // a forced step is accepted
+  auto forced = make();
+  forced.time_step.time_step_s = 1.0;
+  forced.time_step.force = true;
+  CHECK_NOTHROW(forced.prepare());
+}
+
+TEST_CASE("a state that turns non-finite stops with instability_error naming step, time and particle") {
+  using S = dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::BruteForce>;
+  S s;
+  s.law = {.normal_stiffness_npm = 1e4};
+  s.particles.add(Vec3::Zero(), 0.01, 2500);
+  s.particles.add(Vec3(0.5, 0, 0), 0.01, 2500);
+  s.time_step.time_step_s = 1e-5;
+  s.run(3);
+  s.particles.velocity_mps(0, 1) = std::numeric_limits<double>::infinity();
+  try {
+    s.step();
+    FAIL("no instability_error");
+  } catch (const instability_error& e) {
+    CHECK(e.step() == 4);
+    CHECK(std::string(e.what()).find("particle id 1") != std::string::npos);
+    CHECK(std::string(e.what()).find("step 4, t = 4e-05 s") != std::string::npos);
+  }
+}
+}  // namespace soil_test

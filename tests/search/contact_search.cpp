@@ -1,0 +1,72 @@
+// The four contact searches give the same pairs as brute force (the oracle, as nanoflann's own tests).
+#include <doctest/doctest.h>
+
+#include <pipedem/pipedem.hpp>
+
+#include <random>
+
+namespace search_test {
+using namespace pipedem;
+
+// 2e4 spheres, radii uniform in [0.1, 0.5] mm (1:5), in a 20 mm cube, and 300 more whose centres
+// sit exactly on the planes of the cell grid (multiples of the cell side from the lowest centre).
+dem::ParticleSet cloud(double margin) {
+  dem::ParticleSet p;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> pos(0.0, 0.02), rad(1e-4, 5e-4);
+  p.add_with_mass(Vec3(0, 0, 0), 5e-4, 1.0);  // fixes the grid origin and the largest radius
+  for (int k = 0; k < 20000; ++k) p.add_with_mass(Vec3(pos(rng), pos(rng), pos(rng)), rad(rng), 1.0);
+  const double side = 2 * 5e-4 + margin;
+  std::uniform_int_distribution<int> cell(0, 18);
+  for (int k = 0; k < 300; ++k)
+    p.add_with_mass(Vec3(cell(rng) * side, cell(rng) * side, k % 2 ? cell(rng) * side : pos(rng)), rad(rng), 1.0);
+  // near both ends of the periodic axis x = [0, 0.02): pairs only through the minimum image
+  for (int k = 0; k < 50; ++k) {
+    p.add_with_mass(Vec3(1e-5 * k, pos(rng), pos(rng)), rad(rng), 1.0);
+    p.add_with_mass(Vec3(0.02 - 1e-5 * k - 1e-9, pos(rng), pos(rng)), rad(rng), 1.0);
+  }
+  return p;
+}
+
+template <class S>
+std::vector<search::CandidatePair> pairs_of(S s, const dem::ParticleSet& p, const search::SearchDomain& d, double margin) {
+  std::vector<search::CandidatePair> out;
+  s.find_pairs(p, d, margin, out);
+  return out;
+}
+
+TEST_CASE("brute force, cell grid, Verlet cells and kd-tree find the same pairs") {
+  for (double margin : {0.0, 1e-4}) {
+    for (bool periodic : {false, true}) {
+      CAPTURE(margin);
+      CAPTURE(periodic);
+      const auto p = cloud(margin);
+      search::SearchDomain d;
+      if (periodic) d = {0, 0.0, 0.02};
+      const auto ref = pairs_of(search::BruteForce{}, p, d, margin);
+      CHECK(ref.size() > 20000);
+      CHECK(pairs_of(search::CellGrid{}, p, d, margin) == ref);
+      CHECK(pairs_of(search::VerletCells{}, p, d, margin) == ref);
+      CHECK(pairs_of(search::KdTree{}, p, d, margin) == ref);
+      if (periodic) {  // some pairs exist only across the boundary
+        std::size_t across = 0;
+        for (const auto& q : ref) across += std::abs(p.position_m(0, q.i) - p.position_m(0, q.j)) > 0.01;
+        CHECK(across > 10);
+      }
+    }
+  }
+}
+
+TEST_CASE("a scattered cloud: the grid enlarges its cells instead of allocating a huge grid") {
+  dem::ParticleSet p;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 500; ++k) p.add_with_mass(Vec3(u(rng), u(rng), u(rng)) * 1e-2, 1e-4, 1.0);
+  for (int k = 0; k < 500; ++k) p.add_with_mass(Vec3(100 + u(rng) * 1e-2, 50, u(rng) * 1e-2), 1e-4, 1.0);
+  search::CellGrid grid;
+  std::vector<search::CandidatePair> out;
+  grid.find_pairs(p, {}, 0.0, out);
+  CHECK(grid.cell_count() <= 2 * p.size() + 27);
+  CHECK(out == pairs_of(search::BruteForce{}, p, {}, 0.0));
+}
+}  // namespace search_test

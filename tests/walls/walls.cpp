@@ -1,0 +1,71 @@
+// Walls: finite parts touch at faces, edges and corners; split parts move on their own; a
+// periodic axis is seen through by a collision exactly as open space.
+#include <doctest/doctest.h>
+
+#include <pipedem/pipedem.hpp>
+
+namespace walls_test {
+using namespace pipedem;
+
+TEST_CASE("a rectangular part: overlap over the face, at an edge, none behind it") {
+  const auto w = walls::Wall::rectangle(Vec3(0, 0, 0), Vec3::UnitZ(), Vec3::UnitX(), 1.0, 0.5);
+  CHECK(w.touch(Vec3(0.3, 0.2, 0.009), 0.01).overlap_m == doctest::Approx(0.001));
+  CHECK(w.touch(Vec3(0.3, 0.2, 0.009), 0.01).normal == Vec3::UnitZ());
+  // beyond the x edge by 0.006 and above the plane by 0.006: distance to the edge 0.006 sqrt(2)
+  const auto e = w.touch(Vec3(1.006, 0.0, 0.006), 0.01);
+  CHECK(e.overlap_m == doctest::Approx(0.01 - 0.006 * std::sqrt(2.0)));
+  CHECK(e.normal.x() == doctest::Approx(std::sqrt(0.5)));
+  CHECK(w.touch(Vec3(1.2, 0.0, 0.005), 0.01).overlap_m < 0);    // off the part
+  CHECK(w.touch(Vec3(1.005, 0.0, -0.001), 0.01).overlap_m < 0); // behind an edge
+}
+
+TEST_CASE("a box: six inward faces; a sphere in a corner touches three") {
+  const auto faces = walls::box(Vec3::Zero(), Vec3(1, 2, 3));
+  REQUIRE(faces.size() == 6);
+  int touching = 0;
+  for (const auto& f : faces) touching += f.touch(Vec3(0.005, 0.005, 0.005), 0.01).overlap_m > 0;
+  CHECK(touching == 3);
+  for (const auto& f : faces) CHECK(f.touch(Vec3(0.5, 1, 1.5), 0.01).overlap_m < 0);
+}
+
+TEST_CASE("a floor split at a fault trace: the moving half lifts only the sphere on it") {
+  using S = dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::VerletCells>;
+  S soil;
+  soil.law = {.normal_stiffness_npm = 1e5, .normal_damping_nspm = 2.0, .friction_coefficient = 0.5};
+  const auto floor = walls::Wall::rectangle(Vec3(0.5, 0, 0), Vec3::UnitZ(), Vec3::UnitX(), 0.5, 0.5);
+  const auto halves = walls::split(floor, 0, 0.6);
+  CHECK(halves[0].half_u_m == doctest::Approx(0.3));
+  CHECK(halves[1].half_u_m == doctest::Approx(0.2));
+  CHECK(halves[1].point_m.x() == doctest::Approx(0.8));
+  soil.walls = {halves[0], halves[1]};
+  soil.walls[1].velocity_mps = Vec3(0, 0, 0.01);  // the +x block rises at 1 cm/s
+  soil.particles.add(Vec3(0.3, 0, 0.0099), 0.01, 2500);
+  soil.particles.add(Vec3(0.9, 0, 0.0099), 0.01, 2500);
+  soil.time_step.time_step_s = 1e-5;
+  soil.run(100000);  // 1 s
+  CHECK(soil.particles.position_m(2, 0) == doctest::Approx(0.01).epsilon(0.01));
+  CHECK(soil.particles.position_m(2, 1) == doctest::Approx(0.01 + 0.01).epsilon(0.01));  // rose 10 mm with it
+  CHECK(soil.particles.velocity_mps(2, 1) == doctest::Approx(0.01).epsilon(0.01));
+}
+
+TEST_CASE("a collision across the periodic boundary equals the same collision in open space") {
+  auto run = [](bool periodic_image) {
+    using S = dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::CellGrid, none,
+                        walls::Periodic<1>>;
+    S soil;
+    soil.law = {.normal_stiffness_npm = 1e5, .tangential_stiffness_npm = 3e4, .normal_damping_nspm = 1.0,
+                .friction_coefficient = 0.3};
+    soil.gravity_mps2.setZero();
+    soil.periodic = {0.0, 0.2};
+    const double y0 = periodic_image ? 0.195 : 0.09, y1 = periodic_image ? 0.02 : 0.115;  // 25 mm apart both ways
+    soil.particles.add(Vec3(0, y0, 0), 0.01, 2500, Vec3(0.0, 0.1, 0.003));
+    soil.particles.add(Vec3(0.002, y1, 0), 0.01, 2500, Vec3(0, -0.1, 0));
+    soil.time_step.time_step_s = 1e-5;
+    soil.run(5000);
+    return Mat3X(soil.particles.velocity_mps);
+  };
+  const Mat3X open = run(false), across = run(true);
+  CHECK(open(1, 0) < 0.0);  // they did collide and bounce
+  CHECK((open - across).cwiseAbs().maxCoeff() < 1e-12);
+}
+}  // namespace walls_test
