@@ -5,5 +5,6 @@
 #include "pipedem/core.hpp"
 #include "pipedem/dem.hpp"
 #include "pipedem/integrate.hpp"
+#include "pipedem/io.hpp"
 #include "pipedem/search.hpp"
 #include "pipedem/walls.hpp"

@@ -24,20 +24,25 @@ struct ForceResult {
   bool sliding;        ///< the Coulomb slider is active
 };
 
-/// \brief Rotate a history vector onto the plane normal to n, keeping its length (the contact
-/// plane turns with the bodies; Luding 2008).
-inline void rotate_onto_plane(Vec3& h, const Vec3& n) {
+/// \brief Rotate a history vector onto the plane normal to n (the contact plane turns with the
+/// bodies). The normal part is removed; the length is restored (Luding 2008) when the plane turned
+/// by more than about 1 mrad since the last step, where the projection alone would shorten it by
+/// more than 1e-6 relative. Below that the projection is the rotation to within that accuracy, and
+/// the contact needs no square root and no division.
+PIPEDEM_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
+  const double along = h.dot(n);
   const double before_sq = h.squaredNorm();
-  if (before_sq == 0.0) return;
-  h -= h.dot(n) * n;
-  const double after_sq = h.squaredNorm();
-  if (after_sq > 0.0) h *= std::sqrt(before_sq / after_sq);
+  h -= along * n;
+  if (along * along > 1e-6 * before_sq) {
+    const double after_sq = before_sq - along * along;
+    if (after_sq > 0.0) h *= std::sqrt(before_sq / after_sq);
+  }
 }
 
 /// \brief Forces of one contact. `spring_m` is the tangential spring elongation (history),
 /// updated in place. `min_normal_n` is 0 for "no tension" (the contact ends when the force
 /// reaches zero) or -inf (ends at zero overlap; a tensile damping force is allowed).
-inline ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c,
+PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c,
                                     Vec3& spring_m, double dt_s, BondLimits bond) {
   ForceResult r;
   const Vec3& n = c.normal;

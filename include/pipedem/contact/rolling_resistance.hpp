@@ -17,7 +17,7 @@ struct RollingHistory {
 /// \brief Moment on body i (body j receives the opposite). The rolling angle accumulates the
 /// tangential part of the relative spin (Smilauer et al. 2010, paper 004 eq. 8); M = -kr theta - cr w_r,
 /// |M| <= cap; at the cap the spring keeps the elastic part, as the tangential slider does.
-inline Vec3 rolling_moment(double kr, double cr, double cap_nm, const ContactPoint& c, RollingHistory& h,
+PIPEDEM_INLINE Vec3 rolling_moment(double kr, double cr, double cap_nm, const ContactPoint& c, RollingHistory& h,
                            double dt_s) {
   const Vec3& n = c.normal;
   const Vec3 w = c.spin_radps - c.spin_radps.dot(n) * n;

@@ -5,6 +5,13 @@
 #include <Eigen/Geometry>  // cross products
 #include <cstdint>
 
+/// Forces inlining of the small functions of the per-contact kernel (GCC and Clang).
+#if defined(__GNUC__)
+#define PIPEDEM_INLINE inline __attribute__((always_inline))
+#else
+#define PIPEDEM_INLINE inline
+#endif
+
 namespace pipedem {
 using Vec3 = Eigen::Vector3d;
 using Mat3X = Eigen::Matrix3Xd;

@@ -366,7 +366,8 @@ class Soil {
           fresh_keys_.push_back(contact::pair_key(particles.id[i], static_cast<id_t>(w)));
         }
     wp_.rebuild(fresh_, fresh_keys_, particles.size(), false);
-    for (auto* a : {&pair_force_, &pair_torque_i_, &pair_torque_j_}) a->resize(3, static_cast<Eigen::Index>(pp_.size()));
+    pair_force_.resize(3, static_cast<Eigen::Index>(pp_.size()));
+    pair_torque_.resize(3, 2 * static_cast<Eigen::Index>(pp_.size()));
     wall_force_.resize(3, static_cast<Eigen::Index>(wp_.size()));
     wall_torque_.resize(3, static_cast<Eigen::Index>(wp_.size()));
     reference_ = particles.position_m;
@@ -391,7 +392,7 @@ class Soil {
   }
 
   /// One particle-particle pair: force on i, torques on i and j, updated history.
-  void pair_kernel(std::size_t q, double dt, double min_fn) {
+  PIPEDEM_INLINE void pair_kernel(std::size_t q, double dt, double min_fn) {
     const auto [i, j] = pp_.pairs[q];
     History& h = pp_.history[q];
     const auto qi = static_cast<Eigen::Index>(q);
@@ -403,13 +404,13 @@ class Soil {
     if constexpr (has_cohesion) bonded = h.bond.bonded;
     if (dist_sq >= rs * rs && !bonded) {
       pair_force_.col(qi).setZero();
-      pair_torque_i_.col(qi).setZero();
-      pair_torque_j_.col(qi).setZero();
+      pair_torque_.col(2 * qi).setZero();
+      pair_torque_.col(2 * qi + 1).setZero();
       h = History{};
       return;
     }
     const double dist = std::sqrt(dist_sq);
-    const Vec3 n = d / dist;
+    const Vec3 n = d * (1.0 / dist);  // one division, not three
     const double overlap = rs - dist;
     const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;  // centre to contact point
     const Vec3 wi = particles.spin_radps.col(i), wj = particles.spin_radps.col(j);
@@ -432,12 +433,12 @@ class Soil {
       tj -= m;
     }
     pair_force_.col(qi) = r.force_on_i_n;
-    pair_torque_i_.col(qi) = ti;
-    pair_torque_j_.col(qi) = tj;
+    pair_torque_.col(2 * qi) = ti;
+    pair_torque_.col(2 * qi + 1) = tj;
   }
 
   /// One particle-wall pair.
-  void wall_kernel(std::size_t q, double dt, double min_fn) {
+  PIPEDEM_INLINE void wall_kernel(std::size_t q, double dt, double min_fn) {
     const auto [i, w] = wp_.pairs[q];
     History& h = wp_.history[q];
     const auto qi = static_cast<Eigen::Index>(q);
@@ -491,15 +492,11 @@ class Soil {
         Vec3 f = particles.mass_kg[i] * gravity_mps2;
         Vec3 t = Vec3::Zero();
         for (std::uint32_t e = pp_.gather_offsets[k]; e < pp_.gather_offsets[k + 1]; ++e) {
+          // entry = 2 q + (particle is j): the force enters with sign +1 or -1, the torque column is the entry
           const std::uint32_t entry = pp_.gather_entries[e];
-          const auto q = static_cast<Eigen::Index>(entry >> 1);
-          if (entry & 1u) {
-            f -= pair_force_.col(q);
-            t += pair_torque_j_.col(q);
-          } else {
-            f += pair_force_.col(q);
-            t += pair_torque_i_.col(q);
-          }
+          const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
+          f += sign * pair_force_.col(static_cast<Eigen::Index>(entry >> 1));
+          t += pair_torque_.col(static_cast<Eigen::Index>(entry));
         }
         for (std::uint32_t e = wp_.gather_offsets[k]; e < wp_.gather_offsets[k + 1]; ++e) {
           const auto q = static_cast<Eigen::Index>(wp_.gather_entries[e] >> 1);
@@ -526,7 +523,7 @@ class Soil {
   std::vector<search::CandidatePair> candidates_;
   std::vector<contact::IndexPair> fresh_;
   std::vector<std::uint64_t> fresh_keys_;
-  Mat3X pair_force_, pair_torque_i_, pair_torque_j_, wall_force_, wall_torque_;
+  Mat3X pair_force_, pair_torque_, wall_force_, wall_torque_;  // pair_torque_: 2q on i, 2q+1 on j
 };
 
 }  // namespace pipedem::dem

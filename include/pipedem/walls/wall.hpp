@@ -73,7 +73,7 @@ struct Wall {
     if (s <= 0.0) return {normal, -1.0, 0.0};           // behind an edge: no contact
     const Vec3 e = d - ac * u_axis - bc * v_axis;      // from the nearest edge point to the centre
     const double dist = e.norm();
-    return {e / dist, r - dist, dist};
+    return {e * (1.0 / dist), r - dist, dist};
   }
 
   /// Distance from the sphere centre to the nearest point of the wall (for the search).

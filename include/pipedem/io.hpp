@@ -1,0 +1,8 @@
+#pragma once
+/// \file
+/// \brief Module header: atomic output files, CSV tables, VTK series, the progress line.
+#include "pipedem/io/atomic_file.hpp"
+#include "pipedem/io/csv.hpp"
+#include "pipedem/io/gnuplot.hpp"
+#include "pipedem/io/progress.hpp"
+#include "pipedem/io/vtk.hpp"
