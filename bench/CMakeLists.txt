@@ -6,3 +6,6 @@ target_link_libraries(bench_contact_search PRIVATE pipedem::pipedem benchmark::b
 
 add_executable(settle_peer settle_peer.cpp)
 target_link_libraries(settle_peer PRIVATE pipedem::pipedem pipedem_warnings)
+
+add_executable(bench_leave_out leave_out.cpp)
+target_link_libraries(bench_leave_out PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)
