@@ -16,18 +16,21 @@ int main(int argc, char** argv) {
   std::string pts;
   std::size_t settle_steps = 10000, timed = 2000;
   int lattice = 14;
+  double skin_m = 0.0;  // 0: the scene's default (0.2 r)
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
     if (k == "--pts") pts = v;
     else if (k == "--settle") settle_steps = std::stoul(v);
     else if (k == "--steps") timed = std::stoul(v);
     else if (k == "--n") lattice = std::stoi(v);
+    else if (k == "--skin") skin_m = std::stod(v);
   }
   try {
     settle::Soil soil;
     const double side = pts.empty() ? settle::make_lattice(soil, lattice) : settle::load_points(soil, pts);
     settle::configure(soil, side);
     soil.warn = [](const std::string&) {};
+    if (skin_m > 0.0) soil.search.skin = skin_m;
     soil.run(settle_steps);
     const std::size_t rebuilds = soil.rebuild_count();
     const auto t0 = std::chrono::steady_clock::now();

@@ -43,19 +43,29 @@ class CellGrid {
       auto& buf = buffers_[static_cast<std::size_t>(t)];
       buf.clear();
       std::array<std::uint32_t, 27> near{};
+      const auto ncell = static_cast<std::int64_t>(cell_count());
+      // Cell by cell, each pair of cells once (the neighbour's index above this one's), and
+      // within a cell each pair once.
 #pragma omp for schedule(static)
-      for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-        const auto i = static_cast<index_t>(ii);
-        const int count = neighbour_cells(cell_of_[i], near);
-        const Vec3 xi = p.position_m.col(i);
-        const double ri = p.radius_m[i];
-        for (int c = 0; c < count; ++c)
-          for (std::uint32_t k = start_[near[c]]; k < start_[near[c] + 1]; ++k) {
-            const index_t j = members_[k];
-            if (j <= i) continue;
-            const double cut = ri + p.radius_m[j] + margin_m;
-            if (d.separation(xi, p.position_m.col(j)).squaredNorm() < cut * cut) buf.push_back({i, j});
+      for (std::int64_t cc = 0; cc < ncell; ++cc) {
+        const auto c = static_cast<std::uint32_t>(cc);
+        if (start_[c] == start_[c + 1]) continue;
+        const int count = neighbour_cells(c, near);
+        for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
+          const index_t i = members_[a];
+          const Vec3 xi = p.position_m.col(i);
+          const double ri = p.radius_m[i];
+          for (int nb = 0; nb < count; ++nb) {
+            const std::uint32_t other = near[nb];
+            if (other < c) continue;
+            for (std::uint32_t b = other == c ? a + 1 : start_[other]; b < start_[other + 1]; ++b) {
+              const index_t j = members_[b];
+              const double cut = ri + p.radius_m[j] + margin_m;  // the same expression as BruteForce
+              if (d.separation(xi, p.position_m.col(j)).squaredNorm() < cut * cut)
+                buf.push_back(i < j ? CandidatePair{i, j} : CandidatePair{j, i});
+            }
           }
+        }
       }
     }
     std::size_t total = 0;
