@@ -4,7 +4,7 @@
 //   rolling    + YadeRolling with zero coefficients            (same physics, the code runs)
 //   cohesion   + CohesiveBond with zero strengths              (same physics)
 //   damping    LocalDamping<> with coefficient 0               (same physics)
-//   periodic   + Periodic<0> with a 1 km period                (same physics, minimum image runs)
+//   periodic   + Periodic<0> over [-L/2, 3L/2), twice the box     (same physics: nothing meets across)
 //   no_walls   bare without its walls                          (the cost of 5 walls)
 // Counter: ns per particle-step. A slot set to none should cost nothing beyond bare.
 #include <benchmark/benchmark.h>
@@ -61,7 +61,8 @@ void BM_leave_out_damping(benchmark::State& s) {
 }
 void BM_leave_out_periodic(benchmark::State& s) {
   dem::Soil<Law, none, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<0>> soil;
-  soil.periodic = {-500.0, 500.0};
+  const double side = 2.2 * settle::radius_m * 12;
+  soil.periodic = {-0.5 * side, 1.5 * side};
   run(s, soil);
 }
 void BM_leave_out_no_walls(benchmark::State& s) { run(s, dem::Soil<Law>{}, false); }
