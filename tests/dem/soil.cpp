@@ -47,8 +47,8 @@ TEST_CASE("Verlet pairs with a skin give the same bits as a search at every step
   CHECK(verlet.rebuild_count() >= 3);
   CHECK(verlet.rebuild_count() < every.rebuild_count() / 5);
   CHECK(every.touching_pairs() > 100);
-  CHECK(same_bits(verlet.particles.position_m, every.particles.position_m));
-  CHECK(same_bits(verlet.particles.spin_radps, every.particles.spin_radps));
+  CHECK(same_bits(test::by_id(verlet, verlet.particles.position_m), test::by_id(every, every.particles.position_m)));
+  CHECK(same_bits(test::by_id(verlet, verlet.particles.spin_radps), test::by_id(every, every.particles.spin_radps)));
 }
 
 TEST_CASE("a periodic axis: the Verlet list agrees with a search at every step" * doctest::test_suite("slow")) {
@@ -72,8 +72,9 @@ TEST_CASE("a periodic axis: the Verlet list agrees with a search at every step" 
   }
   // wrapping happens at different steps, so compare the minimum-image difference
   double worst = 0;
-  for (index_t i = 0; i < every.particles.size(); ++i) {
-    Vec3 d = every.particles.position_m.col(i) - verlet.particles.position_m.col(i);
+  const Mat3X a = test::by_id(every, every.particles.position_m), b = test::by_id(verlet, verlet.particles.position_m);
+  for (Eigen::Index i = 0; i < a.cols(); ++i) {
+    Vec3 d = a.col(i) - b.col(i);
     every.periodic.minimum_image(d);
     worst = std::max(worst, d.norm());
   }
@@ -93,7 +94,11 @@ TEST_CASE("1 and 2 threads give the same bits over 1000 steps of 2e4 particles" 
     soil.run(1000);
     used = soil.threads_used();
     rebuilds = soil.rebuild_count();
-    return soil.particles;
+    dem::ParticleSet p = soil.particles;
+    p.position_m = test::by_id(soil, soil.particles.position_m);
+    p.velocity_mps = test::by_id(soil, soil.particles.velocity_mps);
+    p.spin_radps = test::by_id(soil, soil.particles.spin_radps);
+    return p;
   };
   int used1 = 0, used2 = 0;
   std::size_t reb1 = 0, reb2 = 0;

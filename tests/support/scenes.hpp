@@ -25,3 +25,14 @@ Vec3 lattice(SoilT& soil, int n, double r_min, double r_max, unsigned seed = 1, 
 }
 
 }  // namespace pipedem::test
+
+namespace pipedem::test {
+/// Columns of m (a per-particle array of `soil`) in the order of the permanent ids, so that runs
+/// that reordered their particles differently can be compared.
+template <class SoilT>
+Mat3X by_id(const SoilT& soil, const Mat3X& m) {
+  Mat3X out(3, m.cols());
+  for (Eigen::Index k = 0; k < m.cols(); ++k) out.col(soil.particles.id[static_cast<std::size_t>(k)]) = m.col(k);
+  return out;
+}
+}  // namespace pipedem::test

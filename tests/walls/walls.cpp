@@ -43,9 +43,10 @@ TEST_CASE("a floor split at a fault trace: the moving half lifts only the sphere
   soil.particles.add(Vec3(0.9, 0, 0.0099), 0.01, 2500);
   soil.time_step.time_step_s = 1e-5;
   soil.run(100000);  // 1 s
-  CHECK(soil.particles.position_m(2, 0) == doctest::Approx(0.01).epsilon(0.01));
-  CHECK(soil.particles.position_m(2, 1) == doctest::Approx(0.01 + 0.01).epsilon(0.01));  // rose 10 mm with it
-  CHECK(soil.particles.velocity_mps(2, 1) == doctest::Approx(0.01).epsilon(0.01));
+  const index_t still = soil.index_of(0), lifted = soil.index_of(1);
+  CHECK(soil.particles.position_m(2, still) == doctest::Approx(0.01).epsilon(0.01));
+  CHECK(soil.particles.position_m(2, lifted) == doctest::Approx(0.01 + 0.01).epsilon(0.01));  // rose 10 mm with it
+  CHECK(soil.particles.velocity_mps(2, lifted) == doctest::Approx(0.01).epsilon(0.01));
 }
 
 TEST_CASE("a collision across the periodic boundary equals the same collision in open space") {
@@ -62,7 +63,9 @@ TEST_CASE("a collision across the periodic boundary equals the same collision in
     soil.particles.add(Vec3(0.002, y1, 0), 0.01, 2500, Vec3(0, -0.1, 0));
     soil.time_step.time_step_s = 1e-5;
     soil.run(5000);
-    return Mat3X(soil.particles.velocity_mps);
+    Mat3X v(3, 2);
+    for (id_t k = 0; k < 2; ++k) v.col(k) = soil.particles.velocity_mps.col(soil.index_of(k));
+    return v;
   };
   const Mat3X open = run(false), across = run(true);
   CHECK(open(1, 0) < 0.0);  // they did collide and bounce

@@ -18,9 +18,10 @@ struct IndexPair {
 /// \brief Half list (each pair once) with one history per pair.
 ///
 /// Keys are (permanent id of i) << 32 | (permanent id of j, or the wall index), so histories
-/// survive reordering. Pairs are kept sorted by key, and a rebuild merges old and new by key.
-/// The gather table lists, per particle, its pairs in a fixed order (entry = 2 pair + is_j), so a
-/// per-particle sum gives the same bits for any thread count.
+/// survive reordering. Pairs are stored in memory order (by the smaller current index) for the
+/// force loop; a key-sorted view merges old and new histories at a rebuild. The gather table lists,
+/// per particle, its pairs in key order (entry = 2 pair + is_j), so a per-particle sum adds the
+/// same terms in the same order whatever the memory order and the thread count.
 template <class History>
 struct ContactList {
   std::vector<IndexPair> pairs;
@@ -32,29 +33,42 @@ struct ContactList {
   std::size_t size() const { return pairs.size(); }
 
   /// \brief Replace the pairs by `fresh` (keys given), keeping the history of every pair whose key
-  /// survives; new pairs start from History{}. `fresh_keys` need not be sorted nor unique.
+  /// survives; new pairs start from History{}. `fresh` and `fresh_keys` need not be sorted nor unique.
   void rebuild(std::vector<IndexPair>& fresh, std::vector<std::uint64_t>& fresh_keys, std::size_t n_particles,
                bool j_is_particle) {
-    // Sort the fresh list by key through an index permutation.
+    // memory order: by the smaller index, then the larger, then the key (a pair given twice is adjacent)
     order_.resize(fresh.size());
     for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
-    std::sort(order_.begin(), order_.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return fresh_keys[a] < fresh_keys[b]; });
+    auto lo = [&](std::uint32_t q) { return j_is_particle ? std::min(fresh[q].i, fresh[q].j) : fresh[q].i; };
+    auto hi = [&](std::uint32_t q) { return j_is_particle ? std::max(fresh[q].i, fresh[q].j) : fresh[q].j; };
+    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+      if (lo(a) != lo(b)) return lo(a) < lo(b);
+      if (hi(a) != hi(b)) return hi(a) < hi(b);
+      return fresh_keys[a] < fresh_keys[b];
+    });
     new_pairs_.clear();
     new_keys_.clear();
-    new_history_.clear();
-    std::size_t old = 0;
     for (std::size_t k = 0; k < order_.size(); ++k) {
       const std::uint64_t key = fresh_keys[order_[k]];
-      if (!new_keys_.empty() && new_keys_.back() == key) continue;  // a pair given twice
+      if (!new_keys_.empty() && new_keys_.back() == key) continue;
       new_pairs_.push_back(fresh[order_[k]]);
       new_keys_.push_back(key);
-      while (old < keys.size() && keys[old] < key) ++old;
-      new_history_.push_back(old < keys.size() && keys[old] == key ? history[old] : History{});
+    }
+    // histories: merge the key-sorted views of the old and the new list
+    new_by_key_.resize(new_keys_.size());
+    for (std::size_t k = 0; k < new_by_key_.size(); ++k) new_by_key_[k] = static_cast<std::uint32_t>(k);
+    std::sort(new_by_key_.begin(), new_by_key_.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return new_keys_[a] < new_keys_[b]; });
+    new_history_.assign(new_keys_.size(), History{});
+    std::size_t old = 0;
+    for (const std::uint32_t q : new_by_key_) {
+      while (old < by_key_.size() && keys[by_key_[old]] < new_keys_[q]) ++old;
+      if (old < by_key_.size() && keys[by_key_[old]] == new_keys_[q]) new_history_[q] = history[by_key_[old]];
     }
     pairs.swap(new_pairs_);
     keys.swap(new_keys_);
     history.swap(new_history_);
+    by_key_.swap(new_by_key_);
     build_gather(n_particles, j_is_particle);
   }
 
@@ -77,12 +91,12 @@ struct ContactList {
     for (std::size_t k = 0; k < n; ++k) gather_offsets[k + 1] += gather_offsets[k];
     gather_entries.resize(gather_offsets[n]);
     fill_.assign(gather_offsets.begin(), gather_offsets.end() - 1);
-    for (std::size_t q = 0; q < pairs.size(); ++q) {
-      gather_entries[fill_[pairs[q].i]++] = static_cast<std::uint32_t>(2 * q);
-      if (j_is_particle) gather_entries[fill_[pairs[q].j]++] = static_cast<std::uint32_t>(2 * q + 1);
+    for (const std::uint32_t q : by_key_) {  // in key order, so each particle's entries are too
+      gather_entries[fill_[pairs[q].i]++] = 2 * q;
+      if (j_is_particle) gather_entries[fill_[pairs[q].j]++] = 2 * q + 1;
     }
   }
-  std::vector<std::uint32_t> order_, fill_;
+  std::vector<std::uint32_t> order_, fill_, by_key_, new_by_key_;
   std::vector<IndexPair> new_pairs_;
   std::vector<std::uint64_t> new_keys_;
   std::vector<History> new_history_;

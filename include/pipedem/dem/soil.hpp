@@ -96,6 +96,9 @@ class Soil {
   [[no_unique_address]] Periodic periodic{};
   Vec3 gravity_mps2 = conventions::gravity();
   TimeStepSettings time_step{};
+  /// Reorder the particles by cell at each rebuild (cell-grid searches), so that neighbours are
+  /// near in memory. Indices then change; ids do not: find a particle with index_of(id).
+  bool reorder_by_cell = true;
   /// Where warnings go (a step above the recommended fraction of the limit, ...).
   std::function<void(const std::string&)> warn = [](const std::string& s) { std::cerr << "pipedem: warning: " << s << '\n'; };
 
@@ -179,6 +182,12 @@ class Soil {
     if (!prepared_) prepare();
     for (std::size_t q = 0; q < pp_.size(); ++q)
       if (overlap_of(pp_.pairs[q]) > 0.0) pp_.history[q].bond = {true, false};
+  }
+
+  /// Current index of the particle with permanent id `pid`.
+  index_t index_of(id_t pid) const {
+    if (pid >= index_of_id_.size() || index_of_id_[pid] == invalid_index) return particles.index_of(pid);
+    return index_of_id_[pid];
   }
 
   double time_s() const { return time_s_; }
@@ -336,6 +345,8 @@ class Soil {
         particles.position_m(Periodic::axis, i) = periodic.wrap(particles.position_m(Periodic::axis, i));
     const double skin = search.skin_m();
     search.find_pairs(particles, domain(), skin, candidates_);
+    if constexpr (requires { search.cell_of(); })
+      if (reorder_by_cell) reorder(search.cell_of());
     fresh_.resize(candidates_.size());
     fresh_keys_.resize(candidates_.size());
     for (std::size_t q = 0; q < candidates_.size(); ++q) {
@@ -389,6 +400,37 @@ class Soil {
         throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[worst]), s.str());
       }
     }
+  }
+
+  /// Put the particles in cell order (a counting sort, stable) and re-point everything that holds
+  /// indices: the fresh candidates and the old lists (their keys, by id, stay).
+  void reorder(const std::vector<std::uint32_t>& cell) {
+    const auto n = particles.size();
+    if (cell.size() != n) return;  // the search binned nothing (fewer than two particles)
+    std::uint32_t cells = 0;
+    for (auto c : cell) cells = std::max(cells, c + 1);
+    start_.assign(cells + 1, 0);
+    for (auto c : cell) ++start_[c + 1];
+    for (std::uint32_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    order_.resize(n);
+    for (index_t i = 0; i < n; ++i) order_[start_[cell[i]]++] = i;
+    bool identity = true;
+    for (index_t k = 0; k < n && identity; ++k) identity = order_[k] == k;
+    if (!identity) {
+      particles.permute(order_);
+      new_index_.resize(n);
+      for (index_t k = 0; k < n; ++k) new_index_[order_[k]] = k;
+      for (auto& c : candidates_) {
+        c.i = new_index_[c.i];
+        c.j = new_index_[c.j];
+      }
+      pp_.reindex(new_index_, true);
+      wp_.reindex(new_index_, false);
+      inv_mass_ = particles.mass_kg.cwiseInverse();
+    }
+    index_of_id_.assign(n, invalid_index);
+    for (index_t k = 0; k < n; ++k)
+      if (particles.id[k] < n) index_of_id_[particles.id[k]] = k;
   }
 
   /// One particle-particle pair: force on i, torques on i and j, updated history.
@@ -521,6 +563,9 @@ class Soil {
   std::vector<Vec3> wall_reference_;
   contact_list_type pp_, wp_;
   std::vector<search::CandidatePair> candidates_;
+  static constexpr index_t invalid_index = ~index_t{0};
+  std::vector<index_t> order_, new_index_, index_of_id_;
+  std::vector<std::uint32_t> start_;
   std::vector<contact::IndexPair> fresh_;
   std::vector<std::uint64_t> fresh_keys_;
   Mat3X pair_force_, pair_torque_, wall_force_, wall_torque_;  // pair_torque_: 2q on i, 2q+1 on j
