@@ -35,6 +35,7 @@ template <class S>
 std::vector<search::CandidatePair> pairs_of(S s, const dem::ParticleSet& p, const search::SearchDomain& d, double margin) {
   std::vector<search::CandidatePair> out;
   s.find_pairs(p, d, margin, out);
+  search::sort_pairs(out);
   return out;
 }
 
@@ -68,6 +69,18 @@ TEST_CASE("brute force, cell grid, Verlet cells and kd-tree find the same pairs 
 
 TEST_CASE("the same check among 3,000 spheres (for the sanitizer pass)") { same_pairs_as_brute_force(3000); }
 
+TEST_CASE("a periodic axis only two cells long: every pair once") {
+  dem::ParticleSet p;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> x(0.0, 2.5e-3), yz(0.0, 0.02), rad(1e-4, 5e-4);
+  for (int k = 0; k < 2500; ++k) p.add_with_mass(Vec3(x(rng), yz(rng), yz(rng)), rad(rng), 1.0);
+  const search::SearchDomain d{0, 0.0, 2.5e-3};
+  const auto ref = pairs_of(search::BruteForce{}, p, d, 0.0);
+  CHECK(ref.size() > 2500);
+  CHECK(pairs_of(search::CellGrid{}, p, d, 0.0) == ref);
+  CHECK(pairs_of(search::KdTree{}, p, d, 0.0) == ref);
+}
+
 TEST_CASE("a scattered cloud: the grid enlarges its cells instead of allocating a huge grid") {
   dem::ParticleSet p;
   std::mt19937 rng(3);
@@ -77,6 +90,7 @@ TEST_CASE("a scattered cloud: the grid enlarges its cells instead of allocating 
   search::CellGrid grid;
   std::vector<search::CandidatePair> out;
   grid.find_pairs(p, {}, 0.0, out);
+  search::sort_pairs(out);
   CHECK(grid.cell_count() <= 2 * p.size() + 27);
   CHECK(out == pairs_of(search::BruteForce{}, p, {}, 0.0));
 }

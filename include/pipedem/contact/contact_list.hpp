@@ -36,29 +36,32 @@ struct ContactList {
   /// survives; new pairs start from History{}. `fresh` and `fresh_keys` need not be sorted nor unique.
   void rebuild(std::vector<IndexPair>& fresh, std::vector<std::uint64_t>& fresh_keys, std::size_t n_particles,
                bool j_is_particle) {
-    // memory order: by the smaller index, then the larger, then the key (a pair given twice is adjacent)
-    order_.resize(fresh.size());
-    for (std::size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<std::uint32_t>(k);
-    auto lo = [&](std::uint32_t q) { return j_is_particle ? std::min(fresh[q].i, fresh[q].j) : fresh[q].i; };
-    auto hi = [&](std::uint32_t q) { return j_is_particle ? std::max(fresh[q].i, fresh[q].j) : fresh[q].j; };
-    std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-      if (lo(a) != lo(b)) return lo(a) < lo(b);
-      if (hi(a) != hi(b)) return hi(a) < hi(b);
-      return fresh_keys[a] < fresh_keys[b];
+    // memory order: by the smaller index (a counting sort), then the larger index and the key
+    const auto lo = [&](std::uint32_t q) { return j_is_particle ? std::min(fresh[q].i, fresh[q].j) : fresh[q].i; };
+    const auto hi = [&](std::uint32_t q) { return j_is_particle ? std::max(fresh[q].i, fresh[q].j) : fresh[q].j; };
+    bucket_sort(order_, fresh.size(), n_particles, lo, [&](std::uint32_t a, std::uint32_t b) {
+      return hi(a) != hi(b) ? hi(a) < hi(b) : fresh_keys[a] < fresh_keys[b];
     });
     new_pairs_.clear();
     new_keys_.clear();
     for (std::size_t k = 0; k < order_.size(); ++k) {
       const std::uint64_t key = fresh_keys[order_[k]];
-      if (!new_keys_.empty() && new_keys_.back() == key) continue;
+      if (!new_keys_.empty() && new_keys_.back() == key) continue;  // a pair given twice
       new_pairs_.push_back(fresh[order_[k]]);
       new_keys_.push_back(key);
     }
-    // histories: merge the key-sorted views of the old and the new list
-    new_by_key_.resize(new_keys_.size());
-    for (std::size_t k = 0; k < new_by_key_.size(); ++k) new_by_key_[k] = static_cast<std::uint32_t>(k);
-    std::sort(new_by_key_.begin(), new_by_key_.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return new_keys_[a] < new_keys_[b]; });
+    // histories: merge the key-sorted views of the old and the new list (keys lead with an id)
+    std::uint64_t max_id = 0;
+    for (const auto key : new_keys_) max_id = std::max(max_id, key >> 32);
+    const auto id_of = [&](std::uint32_t q) { return static_cast<std::size_t>(new_keys_[q] >> 32); };
+    const auto by_key = [&](std::uint32_t a, std::uint32_t b) { return new_keys_[a] < new_keys_[b]; };
+    if (max_id < 4 * n_particles + 64) {
+      bucket_sort(new_by_key_, new_keys_.size(), static_cast<std::size_t>(max_id) + 1, id_of, by_key);
+    } else {  // sparse ids: a comparison sort
+      new_by_key_.resize(new_keys_.size());
+      for (std::size_t k = 0; k < new_by_key_.size(); ++k) new_by_key_[k] = static_cast<std::uint32_t>(k);
+      std::sort(new_by_key_.begin(), new_by_key_.end(), by_key);
+    }
     new_history_.assign(new_keys_.size(), History{});
     std::size_t old = 0;
     for (const std::uint32_t q : new_by_key_) {
@@ -82,6 +85,21 @@ struct ContactList {
   }
 
  private:
+  /// out = 0..count-1 ordered by bucket(q) in [0, buckets) (counting sort), then by `less` within a
+  /// bucket (insertion sort: buckets hold a few pairs).
+  template <class Bucket, class Less>
+  void bucket_sort(std::vector<std::uint32_t>& out, std::size_t count, std::size_t buckets, Bucket bucket, Less less) {
+    start_.assign(buckets + 1, 0);
+    for (std::uint32_t q = 0; q < count; ++q) ++start_[bucket(q) + 1];
+    for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+    out.resize(count);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::uint32_t q = 0; q < count; ++q) out[fill_[bucket(q)]++] = q;
+    for (std::size_t b = 0; b < buckets; ++b)
+      for (std::uint32_t k = start_[b] + 1; k < start_[b + 1]; ++k)
+        for (std::uint32_t m = k; m > start_[b] && less(out[m], out[m - 1]); --m) std::swap(out[m], out[m - 1]);
+  }
+
   void build_gather(std::size_t n, bool j_is_particle) {
     gather_offsets.assign(n + 1, 0);
     for (const auto& p : pairs) {
@@ -96,7 +114,7 @@ struct ContactList {
       if (j_is_particle) gather_entries[fill_[pairs[q].j]++] = 2 * q + 1;
     }
   }
-  std::vector<std::uint32_t> order_, fill_, by_key_, new_by_key_;
+  std::vector<std::uint32_t> order_, fill_, start_, by_key_, new_by_key_;
   std::vector<IndexPair> new_pairs_;
   std::vector<std::uint64_t> new_keys_;
   std::vector<History> new_history_;

@@ -207,33 +207,40 @@ class Soil {
     return c;
   }
 
-  /// The stable step of the current contacts, the smallest over particles [s].
+  /// The stable step of the current contacts, the smallest over particles [s] (in parallel; the
+  /// smallest index wins a tie, so `worst` does not depend on the thread count).
   double current_time_step_limit_s(index_t* worst = nullptr) const {
-    double best = std::numeric_limits<double>::infinity();
-    std::vector<integrate::ContactModes> modes;
-    for (index_t i = 0; i < particles.size(); ++i) {
-      modes.clear();
-      for (std::uint32_t e = pp_.gather_offsets[i]; e < pp_.gather_offsets[i + 1]; ++e) {
-        const auto& p = pp_.pairs[pp_.gather_entries[e] >> 1];
-        const index_t other = p.i == i ? p.j : p.i;
-        if (overlap_of(p) <= 0.0) continue;
-        modes.push_back(modes_of(law, i, particles.radius_m[other], inv_mass_[other],
-                                 1.0 / particles.inertia_kgm2[other], overlap_of(p)));
-      }
-      for (std::uint32_t e = wp_.gather_offsets[i]; e < wp_.gather_offsets[i + 1]; ++e) {
-        const auto& p = wp_.pairs[wp_.gather_entries[e] >> 1];
-        const double ov = walls[p.j].touch(particles.position_m.col(i), particles.radius_m[i]).overlap_m;
-        if (ov <= 0.0) continue;
-        modes.push_back(modes_of(*wall_law, i, std::numeric_limits<double>::infinity(), 0.0, 0.0, ov));
-      }
-      const double l = integrate::particle_limits(particles.mass_kg[i], particles.inertia_kgm2[i],
-                                                  particles.radius_m[i], modes).min();
-      if (l < best) {
-        best = l;
-        if (worst) *worst = i;
+    const auto n = static_cast<std::int64_t>(particles.size());
+    std::vector<double> limit(static_cast<std::size_t>(n));
+#pragma omp parallel
+    {
+      std::vector<integrate::ContactModes> modes;
+#pragma omp for schedule(static)
+      for (std::int64_t k = 0; k < n; ++k) {
+        const auto i = static_cast<index_t>(k);
+        modes.clear();
+        for (std::uint32_t e = pp_.gather_offsets[i]; e < pp_.gather_offsets[i + 1]; ++e) {
+          const auto& p = pp_.pairs[pp_.gather_entries[e] >> 1];
+          const index_t other = p.i == i ? p.j : p.i;
+          const double ov = overlap_of(p);
+          if (ov <= 0.0) continue;
+          modes.push_back(modes_of(law, i, particles.radius_m[other], inv_mass_[other],
+                                   1.0 / particles.inertia_kgm2[other], ov));
+        }
+        for (std::uint32_t e = wp_.gather_offsets[i]; e < wp_.gather_offsets[i + 1]; ++e) {
+          const auto& p = wp_.pairs[wp_.gather_entries[e] >> 1];
+          const double ov = walls[p.j].touch(particles.position_m.col(i), particles.radius_m[i]).overlap_m;
+          if (ov <= 0.0) continue;
+          modes.push_back(modes_of(*wall_law, i, std::numeric_limits<double>::infinity(), 0.0, 0.0, ov));
+        }
+        limit[static_cast<std::size_t>(k)] = integrate::particle_limits(particles.mass_kg[i], particles.inertia_kgm2[i],
+                                                                        particles.radius_m[i], modes).min();
       }
     }
-    return best;
+    const auto it = std::min_element(limit.begin(), limit.end());
+    if (it == limit.end()) return std::numeric_limits<double>::infinity();
+    if (worst) *worst = static_cast<index_t>(it - limit.begin());
+    return *it;
   }
 
  private:
@@ -370,12 +377,7 @@ class Soil {
           fresh_.push_back(wp_.pairs[q]);
           fresh_keys_.push_back(wp_.keys[q]);
         }
-    for (index_t i = 0; i < particles.size(); ++i)
-      for (std::size_t w = 0; w < walls.size(); ++w)
-        if (walls[w].touch(particles.position_m.col(i), particles.radius_m[i] + skin).overlap_m > 0.0) {
-          fresh_.push_back({i, static_cast<index_t>(w)});
-          fresh_keys_.push_back(contact::pair_key(particles.id[i], static_cast<id_t>(w)));
-        }
+    add_wall_candidates(skin);
     wp_.rebuild(fresh_, fresh_keys_, particles.size(), false);
     pair_force_.resize(3, static_cast<Eigen::Index>(pp_.size()));
     pair_torque_.resize(3, 2 * static_cast<Eigen::Index>(pp_.size()));
@@ -399,6 +401,33 @@ class Soil {
           << " s of its current contacts";
         throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[worst]), s.str());
       }
+    }
+  }
+
+  /// Append every particle-wall pair within the skin, in particle order and wall order (two
+  /// parallel passes: count, then fill).
+  void add_wall_candidates(double skin) {
+    const auto n = static_cast<std::int64_t>(particles.size());
+    const std::size_t base = fresh_.size();
+    wall_count_.assign(static_cast<std::size_t>(n) + 1, 0);
+    const auto near = [&](index_t i, std::size_t w) {
+      return walls[w].touch(particles.position_m.col(i), particles.radius_m[i] + skin).overlap_m > 0.0;
+    };
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < n; ++k)
+      for (std::size_t w = 0; w < walls.size(); ++w) wall_count_[static_cast<std::size_t>(k) + 1] += near(static_cast<index_t>(k), w);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) wall_count_[k + 1] += wall_count_[k];
+    fresh_.resize(base + wall_count_.back());
+    fresh_keys_.resize(base + wall_count_.back());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < n; ++k) {
+      const auto i = static_cast<index_t>(k);
+      std::size_t slot = base + wall_count_[static_cast<std::size_t>(k)];
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        if (near(i, w)) {
+          fresh_[slot] = {i, static_cast<index_t>(w)};
+          fresh_keys_[slot++] = contact::pair_key(particles.id[i], static_cast<id_t>(w));
+        }
     }
   }
 
@@ -565,7 +594,7 @@ class Soil {
   std::vector<search::CandidatePair> candidates_;
   static constexpr index_t invalid_index = ~index_t{0};
   std::vector<index_t> order_, new_index_, index_of_id_;
-  std::vector<std::uint32_t> start_;
+  std::vector<std::uint32_t> start_, wall_count_;
   std::vector<contact::IndexPair> fresh_;
   std::vector<std::uint64_t> fresh_keys_;
   Mat3X pair_force_, pair_torque_, wall_force_, wall_torque_;  // pair_torque_: 2q on i, 2q+1 on j

@@ -18,7 +18,7 @@ namespace pipedem::search {
 
 /// \brief Cells of side >= 2 r_max + margin over the particles' bounding box (the period along a
 /// periodic axis). The grid never holds more than a few cells per particle: a scattered cloud gets
-/// larger cells. Rebuilt on every call; pair candidates are exact (see ContactSearch).
+/// larger cells. Rebuilt on every call; pair candidates are exact (see ContactSearch), in cell order.
 class CellGrid {
  public:
   double skin = 0.0;  ///< [m]; 0: the soil calls the search every step
@@ -44,20 +44,23 @@ class CellGrid {
       buf.clear();
       std::array<std::uint32_t, 27> near{};
       const auto ncell = static_cast<std::int64_t>(cell_count());
-      // Cell by cell, each pair of cells once (the neighbour's index above this one's), and
-      // within a cell each pair once.
+      // Cell by cell, each pair of cells once, and within a cell each pair once. With at least 3
+      // cells along a periodic axis (or none periodic), the 13 forward offsets of a half stencil
+      // name each neighbouring cell pair once; otherwise offsets can meet the same cell twice, and
+      // the distinct neighbours are collected instead.
+      const bool half_stencil = periodic_axis_ < 0 || dims_[periodic_axis_] >= 3;
 #pragma omp for schedule(static)
       for (std::int64_t cc = 0; cc < ncell; ++cc) {
         const auto c = static_cast<std::uint32_t>(cc);
         if (start_[c] == start_[c + 1]) continue;
-        const int count = neighbour_cells(c, near);
+        const int count = half_stencil ? forward_cells(c, near) : neighbour_cells(c, near);
         for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
           const index_t i = members_[a];
           const Vec3 xi = p.position_m.col(i);
           const double ri = p.radius_m[i];
           for (int nb = 0; nb < count; ++nb) {
             const std::uint32_t other = near[nb];
-            if (other < c) continue;
+            if (!half_stencil && other < c) continue;
             for (std::uint32_t b = other == c ? a + 1 : start_[other]; b < start_[other + 1]; ++b) {
               const index_t j = members_[b];
               const double cut = ri + p.radius_m[j] + margin_m;  // the same expression as BruteForce
@@ -72,7 +75,6 @@ class CellGrid {
     for (const auto& b : buffers_) total += b.size();
     out.reserve(total);
     for (const auto& b : buffers_) out.insert(out.end(), b.begin(), b.end());
-    sort_pairs(out);
   }
 
   /// Cell index of each particle, from the last call (the soil uses it to reorder by cell).
@@ -123,6 +125,29 @@ class CellGrid {
   static double cells_along(int k, const Vec3& lo, const Vec3& hi, double side, const SearchDomain& d) {
     if (k == d.periodic_axis) return std::max(1.0, std::floor((d.hi_m - d.lo_m) / side));
     return std::floor((hi[k] - lo[k]) / side) + 1.0;
+  }
+
+  /// `cell` itself, then its forward neighbours (half of the 26, by offset); wraps along the
+  /// periodic axis.
+  int forward_cells(std::uint32_t cell, std::array<std::uint32_t, 27>& out) const {
+    static constexpr int offsets[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},   {-1, -1, 1},
+                                           {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1},   {1, 0, 1},
+                                           {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+    const int cx = static_cast<int>(cell % dims_[0]);
+    const int cy = static_cast<int>((cell / dims_[0]) % dims_[1]);
+    const int cz = static_cast<int>(cell / (static_cast<std::uint32_t>(dims_[0]) * dims_[1]));
+    int count = 0;
+    out[count++] = cell;
+    for (const auto& o : offsets) {
+      std::array<int, 3> q{cx + o[0], cy + o[1], cz + o[2]};
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) {
+        if (k == periodic_axis_) q[k] = (q[k] + dims_[k]) % dims_[k];
+        else if (q[k] < 0 || q[k] >= dims_[k]) inside = false;
+      }
+      if (inside) out[count++] = static_cast<std::uint32_t>((q[2] * dims_[1] + q[1]) * dims_[0] + q[0]);
+    }
+    return count;
   }
 
   /// The distinct cells around `cell` (itself included); wraps along the periodic axis.

@@ -10,7 +10,8 @@
 namespace pipedem::search {
 
 /// \brief find_pairs writes every pair i < j with |x_i - x_j| < r_i + r_j + margin_m (minimum
-/// image on a periodic axis), exactly those, sorted by (i, j). skin_m() is the margin the soil
+/// image on a periodic axis), exactly those, each once, in any order (sort_pairs gives a canonical
+/// one; the soil orders them itself). skin_m() is the margin the soil
 /// asks for: the list is rebuilt when some particle has moved more than half of it (0: every step).
 template <class S>
 concept ContactSearch = requires(S& s, const S& cs, const dem::ParticleSet& p, const SearchDomain& d,
@@ -29,7 +30,7 @@ constexpr bool check_contact_search() {
   return true;
 }
 
-/// Sort pairs by (i, j): the common last step of every search, so that results compare equal.
+/// Sort pairs by (i, j), so that the results of two searches compare equal.
 inline void sort_pairs(std::vector<CandidatePair>& out) {
   std::sort(out.begin(), out.end(), [](const CandidatePair& a, const CandidatePair& b) {
     return a.i != b.i ? a.i < b.i : a.j < b.j;
