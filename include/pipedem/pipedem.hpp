@@ -1,6 +1,7 @@
 #pragma once
 /// \file
 /// \brief Umbrella header: all of pipedem.
+#include "pipedem/beam.hpp"
 #include "pipedem/contact.hpp"
 #include "pipedem/core.hpp"
 #include "pipedem/dem.hpp"
