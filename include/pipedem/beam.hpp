@@ -1,6 +1,7 @@
 #pragma once
 /// \file
 /// \brief Module header: the pipe as a 3D finite-element beam (linear elastic so far).
+#include "pipedem/beam/central_difference.hpp"
 #include "pipedem/beam/constrained_system.hpp"
 #include "pipedem/beam/bilinear_steel.hpp"
 #include "pipedem/beam/euler_bernoulli.hpp"
