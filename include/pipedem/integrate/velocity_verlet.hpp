@@ -14,20 +14,21 @@ struct VelocityVerlet {
     const auto n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t k = 0; k < n; ++k) {
-      const auto i = static_cast<Eigen::Index>(k);
-      p.velocity_mps.col(i) += (0.5 * dt / p.mass_kg[i]) * p.force_n.col(i);
-      p.spin_radps.col(i) += (0.5 * dt / p.inertia_kgm2[i]) * p.torque_nm.col(i);
-      p.position_m.col(i) += dt * p.velocity_mps.col(i);
+      kick(p, static_cast<Eigen::Index>(k), 0.5 * dt);
+      p.position_m.col(static_cast<Eigen::Index>(k)) += dt * p.velocity_mps.col(static_cast<Eigen::Index>(k));
     }
   }
   void second_half(dem::ParticleSet& p, double dt) const {
     const auto n = static_cast<std::int64_t>(p.size());
 #pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) {
-      const auto i = static_cast<Eigen::Index>(k);
-      p.velocity_mps.col(i) += (0.5 * dt / p.mass_kg[i]) * p.force_n.col(i);
-      p.spin_radps.col(i) += (0.5 * dt / p.inertia_kgm2[i]) * p.torque_nm.col(i);
-    }
+    for (std::int64_t k = 0; k < n; ++k) kick(p, static_cast<Eigen::Index>(k), 0.5 * dt);
+  }
+
+ private:
+  /// v += F/m h, w += T/I h for particle i.
+  PIPEDEM_INLINE static void kick(dem::ParticleSet& p, Eigen::Index i, double h) {
+    p.velocity_mps.col(i) += (h / p.mass_kg[i]) * p.force_n.col(i);
+    p.spin_radps.col(i) += (h / p.inertia_kgm2[i]) * p.torque_nm.col(i);
   }
 };
 
