@@ -9,3 +9,6 @@ target_link_libraries(settle_peer PRIVATE pipedem::pipedem pipedem_warnings)
 
 add_executable(bench_leave_out leave_out.cpp)
 target_link_libraries(bench_leave_out PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)
+
+add_executable(bench_beam_newmark beam_newmark.cpp)
+target_link_libraries(bench_beam_newmark PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)

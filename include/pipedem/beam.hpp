@@ -4,6 +4,7 @@
 #include "pipedem/beam/central_difference.hpp"
 #include "pipedem/beam/constrained_system.hpp"
 #include "pipedem/beam/bilinear_steel.hpp"
+#include "pipedem/beam/element_results.hpp"
 #include "pipedem/beam/euler_bernoulli.hpp"
 #include "pipedem/beam/fibre_element.hpp"
 #include "pipedem/beam/fibre_section.hpp"
