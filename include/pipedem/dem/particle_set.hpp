@@ -32,20 +32,20 @@ struct ParticleSet {
   /// non-finite position or velocity.
   id_t add(const Vec3& position, double radius_m_, double density_kgm3, const Vec3& velocity = Vec3::Zero(),
            std::uint16_t material_index = 0) {
-    check::positive("particle.radius_m", radius_m_);
+    check::positive("particle.radius_m", radius_m_);  // before the mass is formed from it
     check::positive("particle.density_kgm3", density_kgm3);
-    for (int k = 0; k < 3; ++k) check::finite("particle.position_m", position[k]);
-    for (int k = 0; k < 3; ++k) check::finite("particle.velocity_mps", velocity[k]);
     const double m = density_kgm3 * 4.0 / 3.0 * pi * radius_m_ * radius_m_ * radius_m_;
     return add_with_mass(position, radius_m_, m, velocity, material_index);
   }
 
-  /// \brief Append a sphere of given mass (inertia of a solid sphere).
+  /// \brief Append a sphere of given mass (inertia of a solid sphere). Throws input_error on a
+  /// non-positive radius or mass or a non-finite position or velocity.
   id_t add_with_mass(const Vec3& position, double radius, double mass, const Vec3& velocity = Vec3::Zero(),
                      std::uint16_t material_index = 0) {
     check::positive("particle.radius_m", radius);
     check::positive("particle.mass_kg", mass);
     for (int k = 0; k < 3; ++k) check::finite("particle.position_m", position[k]);
+    for (int k = 0; k < 3; ++k) check::finite("particle.velocity_mps", velocity[k]);
     const auto n = static_cast<Eigen::Index>(size());
     auto grow3 = [n](Mat3X& a) { a.conservativeResize(3, n + 1); };
     grow3(position_m);

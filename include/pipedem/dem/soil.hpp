@@ -362,21 +362,11 @@ class Soil {
       fresh_[q] = {i, j};
       fresh_keys_[q] = contact::pair_key(particles.id[i], particles.id[j]);
     }
-    if constexpr (has_cohesion)  // a bond holds its pair in the list however far it stretches
-      for (std::size_t q = 0; q < pp_.size(); ++q)
-        if (pp_.history[q].bond.bonded) {
-          fresh_.push_back(pp_.pairs[q]);
-          fresh_keys_.push_back(pp_.keys[q]);
-        }
+    keep_bonded(pp_);
     pp_.rebuild(fresh_, fresh_keys_, particles.size(), true);
     fresh_.clear();
     fresh_keys_.clear();
-    if constexpr (has_cohesion)
-      for (std::size_t q = 0; q < wp_.size(); ++q)
-        if (wp_.history[q].bond.bonded) {
-          fresh_.push_back(wp_.pairs[q]);
-          fresh_keys_.push_back(wp_.keys[q]);
-        }
+    keep_bonded(wp_);
     add_wall_candidates(skin);
     wp_.rebuild(fresh_, fresh_keys_, particles.size(), false);
     pair_force_.resize(3, static_cast<Eigen::Index>(pp_.size()));
@@ -402,6 +392,17 @@ class Soil {
         throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[worst]), s.str());
       }
     }
+  }
+
+  /// A bond holds its pair in the list however far it stretches: carry the bonded pairs of `list`
+  /// into the fresh candidates (duplicates are merged by key).
+  void keep_bonded(const contact_list_type& list) {
+    if constexpr (has_cohesion)
+      for (std::size_t q = 0; q < list.size(); ++q)
+        if (list.history[q].bond.bonded) {
+          fresh_.push_back(list.pairs[q]);
+          fresh_keys_.push_back(list.keys[q]);
+        }
   }
 
   /// Append every particle-wall pair within the skin, in particle order and wall order (two
@@ -462,6 +463,28 @@ class Soil {
       if (particles.id[k] < n) index_of_id_[particles.id[k]] = k;
   }
 
+  /// What a contact answers, the same for particle pairs and wall pairs.
+  struct Response {
+    contact::ForceResult force;
+    Vec3 rolling_moment_nm;  ///< on body i (zero without rolling resistance)
+  };
+
+  /// \brief The response of one contact under law `l`: bonds form (on new contacts, if asked),
+  /// limit and break; the frictional kernel; the rolling moment. The history is updated in place.
+  PIPEDEM_INLINE Response respond(const Law& l, const contact::ContactPoint& c, History& h, double dt, double min_fn) const {
+    const contact::Coefficients k = l.coefficients(c);
+    contact::BondLimits bond{};
+    if constexpr (has_cohesion) {
+      if (!h.bond.bonded && !h.bond.broken && cohesion.bond_new_contacts && c.overlap_m > 0.0) h.bond.bonded = true;
+      bond = cohesion.limits(c, h.bond);
+    }
+    Response out{contact::frictional_force(k, min_fn, c, h.spring_m, dt, bond), Vec3::Zero()};
+    if constexpr (has_cohesion)
+      if (out.force.bond_broken) h.bond = {false, true};
+    if constexpr (has_rolling) out.rolling_moment_nm = rolling.moment(c, k, out.force.normal_n, h.rolling, dt);
+    return out;
+  }
+
   /// One particle-particle pair: force on i, torques on i and j, updated history.
   PIPEDEM_INLINE void pair_kernel(std::size_t q, double dt, double min_fn) {
     const auto [i, j] = pp_.pairs[q];
@@ -487,23 +510,14 @@ class Soil {
     const Vec3 wi = particles.spin_radps.col(i), wj = particles.spin_radps.col(j);
     const Vec3 v = particles.velocity_mps.col(i) - particles.velocity_mps.col(j) - (li * wi + lj * wj).cross(n);
     const contact::ContactPoint c{n, overlap, v, wi - wj, ri, rj, inv_mass_[i], inv_mass_[j]};
-    const contact::Coefficients k = law.coefficients(c);
-    contact::BondLimits bond{};
-    if constexpr (has_cohesion) {
-      if (!h.bond.bonded && !h.bond.broken && cohesion.bond_new_contacts && overlap > 0.0) h.bond.bonded = true;
-      bond = cohesion.limits(c, h.bond);
-    }
-    const auto r = contact::frictional_force(k, min_fn, c, h.spring_m, dt, bond);
-    if constexpr (has_cohesion)
-      if (r.bond_broken) h.bond = {false, true};
-    const Vec3 nxt = n.cross(r.tangential_n);
+    const Response r = respond(law, c, h, dt, min_fn);
+    const Vec3 nxt = n.cross(r.force.tangential_n);
     Vec3 ti = -li * nxt, tj = -lj * nxt;
     if constexpr (has_rolling) {
-      const Vec3 m = rolling.moment(c, k, r.normal_n, h.rolling, dt);
-      ti += m;
-      tj -= m;
+      ti += r.rolling_moment_nm;
+      tj -= r.rolling_moment_nm;
     }
-    pair_force_.col(qi) = r.force_on_i_n;
+    pair_force_.col(qi) = r.force.force_on_i_n;
     pair_torque_.col(2 * qi) = ti;
     pair_torque_.col(2 * qi + 1) = tj;
   }
@@ -529,18 +543,10 @@ class Soil {
     const Vec3 v = particles.velocity_mps.col(i) - li * wi.cross(t.normal) - wall.velocity_mps;
     const contact::ContactPoint c{t.normal, t.overlap_m, v, wi, ri, std::numeric_limits<double>::infinity(),
                                   inv_mass_[i], 0.0};
-    const contact::Coefficients k = wall_law->coefficients(c);
-    contact::BondLimits bond{};
-    if constexpr (has_cohesion) {
-      if (!h.bond.bonded && !h.bond.broken && cohesion.bond_new_contacts && t.overlap_m > 0.0) h.bond.bonded = true;
-      bond = cohesion.limits(c, h.bond);
-    }
-    const auto r = contact::frictional_force(k, min_fn, c, h.spring_m, dt, bond);
-    if constexpr (has_cohesion)
-      if (r.bond_broken) h.bond = {false, true};
-    Vec3 ti = -li * t.normal.cross(r.tangential_n);
-    if constexpr (has_rolling) ti += rolling.moment(c, k, r.normal_n, h.rolling, dt);
-    wall_force_.col(qi) = r.force_on_i_n;
+    const Response r = respond(*wall_law, c, h, dt, min_fn);
+    Vec3 ti = -li * t.normal.cross(r.force.tangential_n);
+    if constexpr (has_rolling) ti += r.rolling_moment_nm;
+    wall_force_.col(qi) = r.force.force_on_i_n;
     wall_torque_.col(qi) = ti;
   }
 
