@@ -3,6 +3,7 @@
 /// \brief Spheres in structure-of-arrays storage.
 #include <cstdint>
 #include <numeric>
+#include <initializer_list>
 #include <vector>
 
 #include "pipedem/core/errors.hpp"
@@ -70,6 +71,69 @@ struct ParticleSet {
     return new_id;
   }
 
+  /// \brief Append solid spheres of one density at once (one allocation, for packings of many
+  /// particles). Validates as add() does.
+  void add_many(const std::vector<Vec3>& positions, const std::vector<double>& radii_m, double density_kgm3,
+                std::uint16_t material_index = 0) {
+    check::positive("particle.density_kgm3", density_kgm3);
+    std::vector<double> m(radii_m.size());
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      check::positive("particle.radius_m", radii_m[k]);
+      m[k] = density_kgm3 * 4.0 / 3.0 * pi * radii_m[k] * radii_m[k] * radii_m[k];
+    }
+    add_many_with_mass(positions, radii_m, m, std::vector<std::uint16_t>(radii_m.size(), material_index));
+  }
+  /// \brief Append spheres of given radii, masses and materials at once (solid-sphere inertia).
+  void add_many_with_mass(const std::vector<Vec3>& positions, const std::vector<double>& radii_m, const std::vector<double>& masses_kg,
+                          const std::vector<std::uint16_t>& materials) {
+    if (positions.size() != radii_m.size() || masses_kg.size() != radii_m.size() || materials.size() != radii_m.size())
+      throw input_error("add_many (counts)", static_cast<double>(radii_m.size()), "one radius, mass and material per position");
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+      check::positive("particle.radius_m", radii_m[k]);
+      check::positive("particle.mass_kg", masses_kg[k]);
+      for (int c = 0; c < 3; ++c) check::finite("particle.position_m", positions[k][c]);
+    }
+    const auto n0 = static_cast<Eigen::Index>(size()), n = n0 + static_cast<Eigen::Index>(positions.size());
+    for (Mat3X* a : {&position_m, &velocity_mps, &spin_radps, &force_n, &torque_nm}) a->conservativeResize(3, n);
+    for (VecX* a : {&radius_m, &mass_kg, &inertia_kgm2}) a->conservativeResize(n);
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+      const auto i = n0 + static_cast<Eigen::Index>(k);
+      const double r = radii_m[k], m = masses_kg[k];
+      position_m.col(i) = positions[k];
+      velocity_mps.col(i).setZero();
+      spin_radps.col(i).setZero();
+      force_n.col(i).setZero();
+      torque_nm.col(i).setZero();
+      radius_m[i] = r;
+      mass_kg[i] = m;
+      inertia_kgm2[i] = 0.4 * m * r * r;
+      material.push_back(materials[k]);
+      id.push_back(next_id_++);
+    }
+  }
+
+  /// \brief Remove the particles for which `remove(index)` is true, keeping the others' order and
+  /// ids. Returns how many were removed.
+  template <class Predicate>
+  std::size_t erase_if(Predicate&& remove) {
+    std::vector<index_t> keep;
+    keep.reserve(size());
+    for (std::size_t k = 0; k < size(); ++k)
+      if (!remove(static_cast<index_t>(k))) keep.push_back(static_cast<index_t>(k));
+    const std::size_t removed = size() - keep.size();
+    if (removed) permute(keep);
+    return removed;
+  }
+
+  /// \brief Multiply every radius by `factor` at constant density: mass by factor^3, moment of
+  /// inertia by factor^5.
+  void scale_radii(double factor) {
+    check::positive("scale_radii.factor", factor);
+    radius_m *= factor;
+    mass_kg *= factor * factor * factor;
+    inertia_kgm2 *= factor * factor * factor * factor * factor;
+  }
+
   /// \brief Reserve storage for n particles (Eigen matrices are resized on add; this only
   /// avoids repeated reallocation of the std::vectors).
   void reserve(std::size_t n) {
@@ -77,7 +141,8 @@ struct ParticleSet {
     id.reserve(n);
   }
 
-  /// \brief Reorder so that new index k holds old index order[k].
+  /// \brief Reorder so that new index k holds old index order[k] (order may leave indices out:
+  /// those particles are dropped).
   void permute(const std::vector<index_t>& order) {
     const auto n = static_cast<Eigen::Index>(order.size());
     auto p3 = [&](Mat3X& a) {

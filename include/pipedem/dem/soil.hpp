@@ -188,6 +188,11 @@ class Soil {
     for (std::size_t k = 0; k < n; ++k) step();
   }
 
+  /// \brief Call after editing particles in place (radii, masses, positions; a packing does):
+  /// the next step validates again and rebuilds the contacts. Set time_step.time_step_s to 0
+  /// first to have the step estimated again for the new particles.
+  void particles_changed() { prepared_ = false; }
+
   /// \brief Bond every contact now touching (cohesion policies only), as Yade's setCohesionNow.
   void bond_contacts()
     requires has_cohesion

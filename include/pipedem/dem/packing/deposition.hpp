@@ -1,0 +1,124 @@
+#pragma once
+/// \file
+/// \brief Deposition under gravity until the packing is at rest, and radius expansion to a target
+/// porosity (PFC's method, paper 004) followed by settling.
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <tuple>
+#include <utility>
+
+#include "pipedem/core/errors.hpp"
+#include "pipedem/core/types.hpp"
+#include "pipedem/dem/packing/packing_measures.hpp"
+
+namespace pipedem::dem {
+
+/// \brief When a packing counts as at rest. Both ratios are dimensionless: the kinetic energy over
+/// the energy of lifting every grain by its radius, sum(m |g| r), and the mean unbalanced force over
+/// the mean weight, sum |F_i| / sum m_i |g| (Yade's unbalancedForce divides by the mean contact
+/// force instead; at rest under gravity the two are of one order).
+struct SettleCriteria {
+  double max_time_s = 5.0;                ///< give up after this much simulated time
+  double kinetic_energy_ratio = 1e-4;
+  double unbalanced_force_ratio = 0.02;
+  double min_time_s = 0.0;                ///< settle at least this long (a cloud starts at rest)
+  std::size_t check_every = 200;          ///< steps between checks
+  void validate() const {
+    check::positive("settle.max_time_s", max_time_s);
+    check::positive("settle.kinetic_energy_ratio", kinetic_energy_ratio);
+    check::positive("settle.unbalanced_force_ratio", unbalanced_force_ratio);
+    check::non_negative("settle.min_time_s", min_time_s);
+    check::positive("settle.check_every", static_cast<double>(check_every));
+  }
+};
+
+struct SettleReport {
+  double time_s = 0.0;  ///< simulated time spent settling
+  std::size_t steps = 0;
+  double kinetic_energy_ratio = 0.0, unbalanced_force_ratio = 0.0;
+  bool converged = false;
+};
+
+/// The two ratios of SettleCriteria for the soil's present state.
+template <class SoilT>
+std::pair<double, double> rest_ratios(const SoilT& soil) {
+  const auto& p = soil.particles;
+  const double g = soil.gravity_mps2.norm();
+  double lift = 0.0, weight = 0.0, unbalanced = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    lift += p.mass_kg[k] * g * p.radius_m[k];
+    weight += p.mass_kg[k] * g;
+    unbalanced += p.force_n.col(k).norm();
+  }
+  return {p.kinetic_energy_j() / lift, unbalanced / weight};
+}
+
+/// \brief Step until the soil is at rest by `c` or max_time_s has passed. `step()` advances one
+/// step (the soil's own by default; a coupled simulator's for a scene with a pipe); `progress`
+/// sees the report at every check.
+template <class SoilT, class Step, class Progress>
+SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step, Progress&& progress) {
+  c.validate();
+  if (!(soil.gravity_mps2.norm() > 0.0)) throw input_error("gravity_mps2 (norm)", soil.gravity_mps2.norm(), "> 0 to settle under gravity");
+  SettleReport r;
+  const double t0 = soil.time_s();
+  while (true) {
+    for (std::size_t k = 0; k < c.check_every; ++k) step();
+    r.steps += c.check_every;
+    r.time_s = soil.time_s() - t0;
+    std::tie(r.kinetic_energy_ratio, r.unbalanced_force_ratio) = rest_ratios(soil);
+    r.converged = r.time_s >= c.min_time_s && r.kinetic_energy_ratio < c.kinetic_energy_ratio &&
+                  r.unbalanced_force_ratio < c.unbalanced_force_ratio;
+    progress(r);
+    if (r.converged || r.time_s >= c.max_time_s) return r;
+  }
+}
+template <class SoilT>
+SettleReport settle(SoilT& soil, const SettleCriteria& c) {
+  return settle(soil, c, [&] { soil.step(); }, [](const SettleReport&) {});
+}
+
+/// \brief How radius expansion proceeds.
+struct ExpansionSettings {
+  double target_porosity = 0.41;     ///< of the box the walls enclose (paper 004: 0.41)
+  int stages = 25;                   ///< equal steps of solid volume
+  std::size_t steps_per_stage = 300; ///< relaxation steps without gravity after each growth
+  void validate() const {
+    check::in_range("expansion.target_porosity", target_porosity, 0.26, 0.99, "[0.26, 0.99) (0.26 is the densest sphere packing)");
+    check::positive("expansion.stages", stages);
+    check::positive("expansion.steps_per_stage", static_cast<double>(steps_per_stage));
+  }
+};
+
+/// \brief Grow every radius by one factor per stage, at constant density, until the spheres fill
+/// 1 - target_porosity of the box [lo, hi] (which walls must enclose), relaxing without gravity
+/// after each stage; the step is estimated again for the grown spheres. Gravity is restored at the
+/// end; settle() then brings the packing to rest under it. Returns the porosity reached in the box.
+template <class SoilT>
+double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e) {
+  e.validate();
+  const Vec3 g = soil.gravity_mps2;
+  soil.gravity_mps2.setZero();
+  auto solid = [&] {
+    double v = 0.0;
+    for (std::size_t i = 0; i < soil.particles.size(); ++i) v += std::pow(soil.particles.radius_m[static_cast<Eigen::Index>(i)], 3);
+    return 4.0 / 3.0 * pi * v;
+  };
+  const double start = solid(), target = (1.0 - e.target_porosity) * (hi - lo).prod();
+  if (!(target > start)) throw input_error("expansion.target_porosity", e.target_porosity, "below the cloud's porosity " + std::to_string(1.0 - start / (hi - lo).prod()));
+  for (int s = 1; s <= e.stages; ++s) {
+    const double want = start + (target - start) * s / e.stages;
+    soil.particles.scale_radii(std::cbrt(want / solid()));
+    soil.particles.velocity_mps.setZero();
+    soil.particles.spin_radps.setZero();
+    soil.time_step.time_step_s = 0.0;
+    soil.particles_changed();
+    for (std::size_t k = 0; k < e.steps_per_stage; ++k) soil.step();
+  }
+  soil.gravity_mps2 = g;
+  return porosity(soil.particles, lo, hi);
+}
+
+}  // namespace pipedem::dem

@@ -1,0 +1,223 @@
+// Packings: clipped sphere volumes and porosity against geometry, random clouds against brute
+// force, size distributions against their moments, files round trip, deposition and radius
+// expansion against their targets.
+#include <doctest/doctest.h>
+
+#include <random>
+#include <sstream>
+
+#include <pipedem/dem.hpp>
+#include <pipedem/contact.hpp>
+#include <pipedem/integrate.hpp>
+#include <pipedem/walls/box.hpp>
+
+namespace packing_test {
+using namespace pipedem;
+
+TEST_CASE("a sphere clipped by a box: whole, half, quarter, eighth, a cap and a slab") {
+  const double r = 0.3, full = 4.0 / 3.0 * pi * r * r * r;
+  const Vec3 lo(0, 0, 0), hi(1, 1, 1);
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 0.5, 0.5), r, lo, hi) == doctest::Approx(full).epsilon(1e-12));
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 0.5, 0.0), r, lo, hi) == doctest::Approx(full / 2).epsilon(1e-8));
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 1.0, 0.5), r, lo, hi) == doctest::Approx(full / 2).epsilon(1e-8));
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(0.0, 1.0, 0.5), r, lo, hi) == doctest::Approx(full / 4).epsilon(1e-8));
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(1.0, 0.0, 1.0), r, lo, hi) == doctest::Approx(full / 8).epsilon(1e-8));
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(2.0, 0.5, 0.5), r, lo, hi) == 0.0);
+  // a cap of height h beyond a face: pi h^2 (3 r - h) / 3 outside
+  for (double h : {0.05, 0.17, 0.29}) {
+    const double cap = pi * h * h * (3 * r - h) / 3;
+    CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 1.0 - r + h, 0.5), r, lo, hi) == doctest::Approx(full - cap).epsilon(1e-8));
+    CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 0.5, r - h), r, lo, hi) == doctest::Approx(full - cap).epsilon(1e-8));
+  }
+  // a slab |x - cx| < a through the centre: pi (2 a r^2 - 2 a^3 / 3)
+  const double a = 0.1;
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 0.5, 0.5), r, Vec3(0.4, 0, 0), Vec3(0.6, 1, 1)) ==
+        doctest::Approx(pi * (2 * a * r * r - 2 * a * a * a / 3)).epsilon(1e-8));
+  CHECK(dem::sphere_in_box_volume_m3(Vec3(0.5, 0.5, 0.5), r, Vec3(0, 0, 0.4), Vec3(1, 1, 0.6)) ==
+        doctest::Approx(pi * (2 * a * r * r - 2 * a * a * a / 3)).epsilon(1e-8));
+}
+
+TEST_CASE("porosity of a simple cubic lattice is 1 - pi/6 for any box of whole periods") {
+  dem::ParticleSet p;
+  const double a = 0.01;
+  for (int i = -2; i < 10; ++i)
+    for (int j = -2; j < 10; ++j)
+      for (int k = -2; k < 10; ++k) p.add(Vec3(i * a, j * a, k * a), 0.5 * a, 2650.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, a);
+  for (int t = 0; t < 5; ++t) {
+    const Vec3 lo(u(rng), u(rng), u(rng));
+    CHECK(dem::porosity(p, lo, lo + Vec3(5 * a, 4 * a, 6 * a)) == doctest::Approx(1.0 - pi / 6.0).epsilon(1e-6));
+  }
+  CHECK_THROWS_AS(dem::porosity(p, Vec3(0, 0, 0), Vec3(1, 0, 1)), input_error);
+}
+
+TEST_CASE("coordination number of a cubic lattice in contact: 6 (n - 1) / n") {
+  dem::Soil<contact::LinearSpringDashpot> soil;
+  soil.law.normal_stiffness_npm = 1e4;
+  soil.warn = [](const std::string&) {};
+  const int n = 6;
+  const double a = 0.01;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) soil.particles.add(Vec3(i * a, j * a, k * a), 0.5 * a * 1.001, 2650.0);
+  soil.gravity_mps2.setZero();
+  soil.prepare();
+  CHECK(dem::coordination_number(soil) == doctest::Approx(6.0 * (n - 1) / n));
+}
+
+TEST_CASE("size distributions: uniform diameter and volume fractions by their moments") {
+  std::mt19937_64 rng(7);
+  auto uni = dem::SizeDistribution::uniform_diameter(0.02, 0.06);
+  double s = 0, s3 = 0, lo = 1, hi = 0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double d = uni.draw(rng);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    s += d;
+    s3 += d * d * d;
+  }
+  CHECK(lo >= 0.02);
+  CHECK(hi <= 0.06);
+  CHECK(s / n == doctest::Approx(0.04).epsilon(3e-3));
+  CHECK(s3 / n == doctest::Approx(uni.mean_cube_m3()).epsilon(5e-3));
+  CHECK(uni.mean_cube_m3() == doctest::Approx((std::pow(0.06, 4) - std::pow(0.02, 4)) / (4 * 0.04)));
+  // a grading by volume: 30 % of 1 cm, 70 % of 2 cm; by number the 1 cm grains are 3.43 times as many
+  auto grading = dem::SizeDistribution::volume_fractions({0.01, 0.02}, {0.3, 0.7});
+  double v1 = 0, v2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const double d = grading.draw(rng);
+    (d < 0.015 ? v1 : v2) += d * d * d;
+  }
+  CHECK(v1 / (v1 + v2) == doctest::Approx(0.3).epsilon(0.02));
+  CHECK(dem::SizeDistribution::monodisperse(0.01).draw(rng) == 0.01);
+  CHECK_THROWS_AS(dem::SizeDistribution::uniform_diameter(0.06, 0.02), input_error);
+  CHECK_THROWS_AS(dem::SizeDistribution::volume_fractions({0.01}, {0.3, 0.7}), input_error);
+  CHECK_THROWS_AS(dem::SizeDistribution::volume_fractions({-0.01}, {1.0}), input_error);
+}
+
+TEST_CASE("a random cloud: inside the box, out of the cylinder, no pair overlapping (brute force)") {
+  dem::ParticleSet p;
+  p.add(Vec3(0.1, 0.1, 0.1), 0.02, 2650.0);  // one already there
+  dem::CloudSettings s;
+  s.lo_m = Vec3(0, 0, 0);
+  s.hi_m = Vec3(0.4, 0.2, 0.3);
+  s.solid_fraction = 0.3;
+  s.gap_m = 1e-4;
+  const dem::CylinderKeepOut pipe{Vec3(0, 0.1, 0.15), Vec3(1, 0.1, 0.15), 0.04};
+  const auto report = dem::random_cloud(p, dem::SizeDistribution::uniform_diameter(0.01, 0.02), s, pipe);
+  CHECK(report.placed == report.requested);
+  CHECK(report.placed > 1000);
+  CHECK(report.solid_fraction == doctest::Approx(0.3).epsilon(0.05));
+  REQUIRE(p.size() == report.placed + 1);
+  std::size_t overlaps = 0, outside = 0, in_pipe = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    const Vec3 x = p.position_m.col(k);
+    const double r = p.radius_m[k];
+    outside += ((x.array() - r) < s.lo_m.array()).any() || ((x.array() + r) > s.hi_m.array()).any();
+    in_pipe += std::hypot(x.y() - 0.1, x.z() - 0.15) < 0.04 + r;
+    for (std::size_t j = 0; j < i; ++j)
+      overlaps += (x - p.position_m.col(static_cast<Eigen::Index>(j))).norm() < r + p.radius_m[static_cast<Eigen::Index>(j)] + s.gap_m;
+  }
+  CHECK(overlaps == 0);
+  CHECK(outside == 0);
+  CHECK(in_pipe == 0);
+  // the same seed gives the same cloud; removing the pipe's volume afterwards leaves none in it
+  dem::ParticleSet q;
+  dem::random_cloud(q, dem::SizeDistribution::uniform_diameter(0.01, 0.02), s);
+  dem::ParticleSet q2;
+  dem::random_cloud(q2, dem::SizeDistribution::uniform_diameter(0.01, 0.02), s);
+  CHECK(q.position_m == q2.position_m);
+  const auto before = q.size();
+  const auto removed = dem::remove_inside(q, pipe);
+  CHECK(removed > 0);
+  CHECK(q.size() == before - removed);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    CHECK_FALSE(pipe(q.position_m.col(k), q.radius_m[k]));
+  }
+  s.solid_fraction = 0.6;
+  CHECK_THROWS_AS(dem::random_cloud(q, dem::SizeDistribution::monodisperse(0.01), s), input_error);
+}
+
+TEST_CASE("a packing file round-trips to the bit and refuses malformed input") {
+  dem::ParticleSet p;
+  dem::CloudSettings s;
+  s.hi_m = Vec3(0.1, 0.1, 0.1);
+  s.material = 3;
+  dem::random_cloud(p, dem::SizeDistribution::uniform_diameter(0.005, 0.01), s);
+  const std::string path = "packing_roundtrip.txt";
+  dem::save_packing(path, p, s.lo_m, s.hi_m);
+  const auto back = dem::load_packing(path);
+  CHECK(back.particles.size() == p.size());
+  CHECK(back.particles.position_m == p.position_m);
+  CHECK(back.particles.radius_m == p.radius_m);
+  CHECK(back.particles.mass_kg == p.mass_kg);
+  CHECK(back.particles.material == p.material);
+  CHECK(back.hi_m == s.hi_m);
+  for (const char* bad : {"", "pipedem-packing 2\n", "pipedem-packing 1\nbox 0 0 0 1 1\n", "pipedem-packing 1\nbox 0 0 0 1 1 -1\ncount 0\n",
+                          "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n",
+                          "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount 1\n0 0 nan 0.1 1 0\n",
+                          "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount 1\n0 0 0 -0.1 1 0\n",
+                          "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount 1\n0 0 0 0.1 1 70000\n",
+                          "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount -3\n"}) {
+    std::istringstream in(bad);
+    CHECK_THROWS_AS(dem::parse_packing(in), input_error);
+  }
+  std::istringstream ok("pipedem-packing 1\n# a comment\nbox 0 0 0 1 1 1\ncount 1\n0.5 0.5 0.5 0.1 2.5 1\n");
+  CHECK(dem::parse_packing(ok).particles.mass_kg[0] == 2.5);
+}
+
+using Settling = dem::Soil<contact::LinearSpringDashpot, none, integrate::LocalDamping<>>;
+
+void configure(Settling& soil) {
+  soil.law = {.normal_stiffness_npm = 2e4, .tangential_stiffness_npm = 5e3, .normal_damping_per_mass_ps = 100.0,
+              .friction_coefficient = 0.5, .no_tension = true};
+  soil.integrator.coefficient = 0.3;
+  soil.warn = [](const std::string&) {};
+}
+
+TEST_CASE("deposition comes to rest at the porosity of a random loose packing" * doctest::test_suite("slow")) {
+  // Monodisperse frictional spheres poured and settled: random loose packing, porosity
+  // 0.40-0.45 (Onoda and Liniger 1990: 0.445 at vanishing gravity; Scott 1960: 0.39-0.40 poured).
+  Settling soil;
+  configure(soil);
+  const Vec3 lo(0, 0, 0), hi(0.12, 0.12, 0.4);
+  soil.walls = walls::box(lo, hi, 0b011111);
+  dem::CloudSettings s{.lo_m = lo, .hi_m = hi, .solid_fraction = 0.2};
+  dem::random_cloud(soil.particles, dem::SizeDistribution::monodisperse(0.01), s);
+  const auto report = dem::settle(soil, {.max_time_s = 3.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02});
+  CHECK(report.converged);
+  const double top = dem::surface_height_m(soil.particles, 0, 0.12, 0, 0.12);
+  // a sample away from walls and surface (wall layers are looser)
+  const double n = dem::porosity(soil.particles, Vec3(0.02, 0.02, 0.02), Vec3(0.10, 0.10, top - 0.02));
+  MESSAGE("settled in ", report.time_s, " s: porosity ", n, ", coordination ", dem::coordination_number(soil));
+  CHECK(n > 0.36);
+  CHECK(n < 0.45);
+  CHECK(dem::coordination_number(soil) > 4.0);  // a frictional packing at rest: about 4.5-6
+  CHECK(dem::coordination_number(soil) < 7.0);
+}
+
+TEST_CASE("radius expansion reaches the target porosity in a closed box") {
+  Settling soil;
+  configure(soil);
+  soil.law.friction_coefficient = 0.0;
+  const Vec3 lo(0, 0, 0), hi(0.08, 0.08, 0.08);
+  soil.walls = walls::box(lo, hi);
+  dem::CloudSettings s{.lo_m = lo, .hi_m = hi, .solid_fraction = 0.25};
+  dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(0.008, 0.012), s);
+  const double n = dem::expand_radii(soil, lo, hi, {.target_porosity = 0.41, .stages = 10, .steps_per_stage = 300});
+  // the solid volume is the target's; overlaps and the walls' clipping move the box porosity by
+  // less than 0.01
+  MESSAGE("radius expansion: box porosity ", n);
+  CHECK(n == doctest::Approx(0.41).epsilon(0.025));
+  double v = 0;
+  for (std::size_t i = 0; i < soil.particles.size(); ++i) v += 4.0 / 3.0 * pi * std::pow(soil.particles.radius_m[static_cast<Eigen::Index>(i)], 3);
+  CHECK(1.0 - v / (hi - lo).prod() == doctest::Approx(0.41).epsilon(1e-9));
+  CHECK(soil.gravity_mps2.norm() == doctest::Approx(9.81).epsilon(0.01));
+  CHECK_THROWS_AS(dem::expand_radii(soil, lo, hi, {.target_porosity = 0.2}), input_error);
+}
+
+}  // namespace packing_test
