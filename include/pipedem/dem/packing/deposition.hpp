@@ -83,21 +83,31 @@ SettleReport settle(SoilT& soil, const SettleCriteria& c) {
 /// \brief How radius expansion proceeds.
 struct ExpansionSettings {
   double target_porosity = 0.41;     ///< of the box the walls enclose (paper 004: 0.41)
-  int stages = 25;                   ///< equal steps of solid volume
-  std::size_t steps_per_stage = 300; ///< relaxation steps without gravity after each growth
+  int stages = 100;                  ///< equal steps of solid volume
+  std::size_t steps_per_stage = 60;  ///< relaxation steps without gravity after each growth
+  int final_relaxations = 20;        ///< rounds of steps_per_stage steps after the last growth
   void validate() const {
     check::in_range("expansion.target_porosity", target_porosity, 0.26, 0.99, "[0.26, 0.99) (0.26 is the densest sphere packing)");
     check::positive("expansion.stages", stages);
     check::positive("expansion.steps_per_stage", static_cast<double>(steps_per_stage));
+    check::non_negative("expansion.final_relaxations", final_relaxations);
   }
 };
 
 /// \brief Grow every radius by one factor per stage, at constant density, until the spheres fill
 /// 1 - target_porosity of the box [lo, hi] (which walls must enclose), relaxing without gravity
-/// after each stage; the step is estimated again for the grown spheres. Gravity is restored at the
-/// end; settle() then brings the packing to rest under it. Returns the porosity reached in the box.
-template <class SoilT>
-double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e) {
+/// after each stage; the step is estimated again for the grown spheres. Each growth stores elastic
+/// energy in the new overlaps (far more than gravity would: 2 r (f - 1) against m g / k_n), which the
+/// relaxation turns into motion: velocities are zeroed at the start of each stage and of each final
+/// relaxation round (kinetic damping), so that the energy leaves even where local damping alone
+/// would not take it (a grain flying free). Expand without friction to reach a dense target (the
+/// jamming density of frictional spheres is about 0.55-0.6 solid) and switch it on afterwards.
+/// Gravity is restored at the end; settle() then brings the packing to rest under it. Returns the
+/// porosity reached in the box.
+/// `step()` advances one step (the soil's own by default; a coupled simulator's to expand around a
+/// pipe held still).
+template <class SoilT, class Step>
+double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e, Step&& step) {
   e.validate();
   const Vec3 g = soil.gravity_mps2;
   soil.gravity_mps2.setZero();
@@ -115,10 +125,19 @@ double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const Expansion
     soil.particles.spin_radps.setZero();
     soil.time_step.time_step_s = 0.0;
     soil.particles_changed();
-    for (std::size_t k = 0; k < e.steps_per_stage; ++k) soil.step();
+    for (std::size_t k = 0; k < e.steps_per_stage; ++k) step();
+  }
+  for (int round = 0; round < e.final_relaxations; ++round) {
+    soil.particles.velocity_mps.setZero();
+    soil.particles.spin_radps.setZero();
+    for (std::size_t k = 0; k < e.steps_per_stage; ++k) step();
   }
   soil.gravity_mps2 = g;
   return porosity(soil.particles, lo, hi);
+}
+template <class SoilT>
+double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e) {
+  return expand_radii(soil, lo, hi, e, [&] { soil.step(); });
 }
 
 }  // namespace pipedem::dem
