@@ -15,3 +15,15 @@ target_link_libraries(fault_types PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(fault_types PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fault_types)
 add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3
          --out ${CMAKE_CURRENT_BINARY_DIR}/fault_types/test_out)
+
+add_executable(reverse_fault reverse_fault/main.cpp)
+target_link_libraries(reverse_fault PRIVATE pipedem::pipedem pipedem_warnings)
+set_target_properties(reverse_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault)
+
+# the physics direction at a tiny size: 45 deg compresses the pipe at least 10 % more than 61 deg, on the foot wall
+add_test(NAME example_reverse_fault COMMAND reverse_fault --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --check
+         --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
+
+add_executable(axial_pullout axial_pullout/main.cpp)
+target_link_libraries(axial_pullout PRIVATE pipedem::pipedem pipedem_warnings)
+set_target_properties(axial_pullout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout)

@@ -1,0 +1,287 @@
+// Paper 004's scene, scaled: a steel pipe (D 0.457 m) pulled along its axis at 50 mm/s through dense
+// sand (Cundall-Strack with Yade's rolling resistance, table 3), the soil deposited under gravity
+// around the pipe. A slice of the chamber, periodic along the pipe, stands
+// for the pipe's length: the pipe runs through both periodic faces, so no grain meets its ends.
+//
+//   axial_pullout [--length 0.3] [--width 1.4] [--bedding 0.45] [--cover 1.15] [--pull 0.06]
+//                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30]
+//                 [--packing FILE] [--out out/axial_pullout] [--threads N] [--check] [--full]
+//
+// --full is the paper's chamber cross-section, 2.5 m wide, 0.7 m of bedding below the springline and
+// 1.15 m of cover, a 1 m periodic slice, grains 2.3-3.6 cm (Fraser River sand scaled by 90-140,
+// paper 004), pulled to 200 mm. Key numbers: peak F'_A = F_A / (gamma H pi D L) and the displacement
+// at the peak, post-peak F'_A, the ASCE (1984) value, the back-calculated K, and the radial pressure
+// on the pipe before and at the peak. --check exits non-zero unless the peak F'_A exceeds the ASCE
+// value by at least 10 % (the paper's finding: K0 underestimates the normal stress in dense sand).
+#include <cstdio>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <pipedem/pipedem.hpp>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace {
+using namespace pipedem;
+using Law = contact::CundallStrack;
+using Rolling = contact::YadeRolling;
+using Soil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells, none, walls::Periodic<0>>;
+using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::SmallDisplacement, beam::Newmark>;
+using Sim = Simulator<Soil, Pipe, ground::AxialMovement>;
+
+struct Options {
+  double length_m = 0.3, width_m = 1.4, bedding_m = 0.45, cover_m = 1.15, pull_m = 0.06;
+  double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0;
+  std::string packing, out = "out/axial_pullout";
+  bool check = false;
+};
+
+// paper 004, table 3; the pipe 457 mm x 12.7 mm (the text's 46 mm is a typo, REFERENCES.md)
+constexpr double grain_density = 2720.0, grain_e = 150e6, stiffness_ratio = 0.7, phi_micro = 35.0, beta_r = 0.15, eta_r = 1.0,
+                 damping = 0.2;
+constexpr double pipe_d = 0.457, pipe_t = 0.0127, pull_speed = 0.05;
+// ASCE (1984), paper 004 eq. 1 and sec. "Comparison": K0 = 1 - sin 44 deg, delta = 36 deg
+constexpr double asce_phi = 44.0, asce_delta = 36.0;
+
+Soil make_soil(const Options& o) {
+  Soil soil;
+  soil.law = {grain_e, stiffness_ratio, phi_micro};
+  Law smooth = soil.law;
+  smooth.friction_angle_deg = 0.0;  // no friction on the chamber walls (paper 004)
+  soil.wall_law = smooth;
+  soil.rolling = {.stiffness_coefficient = beta_r, .moment_coefficient = eta_r};
+  soil.integrator.coefficient = damping;
+  soil.periodic = {0.0, o.length_m};
+  soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
+  return soil;
+}
+
+Vec3 box_lo(const Options& o) { return {0.0, -0.5 * o.width_m, 0.0}; }
+Vec3 box_hi(const Options& o) { return {o.length_m, 0.5 * o.width_m, o.bedding_m + o.cover_m}; }
+
+const auto pipe_section = beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t);
+const beam::LinearElastic steel{2.0e11, 0.3, 7850.0};
+
+/// The pipe runs 0.2 m past both periodic faces, held at its ends; its surface law is the grains'
+/// with the facets' friction (paper 004: 30 deg matched the test) and K_N = 2 E r_grain (a wall).
+template <class S>
+void add_pipe(S& sim, const Options& o, double friction_deg) {
+  auto model = beam::Model::straight(Vec3(-0.2, 0, o.bedding_m), Vec3(o.length_m + 0.2, 0, o.bedding_m), 4, pipe_section, steel);
+  const Law surface{grain_e, stiffness_ratio, friction_deg};
+  sim.set_pipe({model, steel, beam::Newmark{}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, 0, false});
+}
+
+/// A cloud with the pipe's volume kept empty, deposited under gravity around the pipe held still,
+/// the grains above the surface removed; saved to out/packing.txt. (Paper 004 grew the radii to
+/// porosity 0.41 instead; dem::expand_radii does that, but in this scene the growth stores more
+/// elastic energy than the settling takes out, see docs/axial_pullout.md.)
+dem::Packing build_packing(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Soil soil = make_soil(o);
+  const Vec3 lo = box_lo(o), hi = box_hi(o);
+  const double cloud_fraction = 0.32, settled_fraction = 0.58;
+  const Vec3 cloud_hi(hi.x(), hi.y(), lo.z() + (hi.z() - lo.z()) * settled_fraction / cloud_fraction);
+  const dem::CylinderKeepOut pipe{Vec3(0, 0, o.bedding_m), Vec3(1, 0, o.bedding_m), 0.5 * pipe_d};
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = 4};
+  const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud, pipe);
+  std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m around the pipe, deposited under gravity\n",
+              c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.length_m, o.width_m, cloud_hi.z());
+  std::fflush(stdout);
+  Simulator<Soil, Pipe, ground::Still> sim(soil);
+  sim.set_ground({}, lo, cloud_hi, 0b011100);  // y faces and floor; periodic along x
+  add_pipe(sim, o, phi_micro);
+  sim.prepare();
+  double shown = -1;
+  auto progress = [&](const dem::SettleReport& s) {
+    if (s.time_s < shown + 0.05) return;
+    shown = s.time_s;
+    std::printf("\r  settling: t %.2f s, kinetic %.2e, unbalanced %.3f   ", s.time_s, s.kinetic_energy_ratio, s.unbalanced_force_ratio);
+    std::fflush(stdout);
+  };
+  const auto r = dem::settle(sim.soil, {.max_time_s = 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.3},
+                             [&] { sim.step(); }, progress);
+  const double coordination = dem::coordination_number(sim.soil);
+  auto& p = sim.soil.particles;
+  p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
+  double v = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) v += 4.0 / 3.0 * pi * std::pow(p.radius_m[static_cast<Eigen::Index>(i)], 3);
+  const double top = dem::surface_height_m(p, lo.x(), hi.x(), lo.y(), hi.y(), 0.95);
+  std::printf("\n  settled in %.2f s%s: %zu grains kept below z = %.2f m, porosity %.3f of the soil (paper 004: 0.41), "
+              "coordination %.2f (paper: 5.5 in its element tests), %.0f s\n",
+              r.time_s, r.converged ? "" : " (not fully at rest)", p.size(), hi.z(),
+              1.0 - v / (o.length_m * o.width_m * top - pi / 4 * pipe_d * pipe_d * o.length_m), coordination,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  p.velocity_mps.setZero();
+  p.spin_radps.setZero();
+  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
+  return {p, lo, hi};
+}
+
+/// Mean normal pressure on the pipe in 16 sectors around it [Pa]; sector 0 at the +y springline,
+/// counter-clockwise seen from +x (4 = crown, 12 = invert).
+template <class S>
+std::array<double, 16> radial_pressure(const S& sim, const Options& o) {
+  std::array<double, 16> p{};
+  const double area = 2 * pi * 0.5 * pipe_d * o.length_m / 16;
+  for (const auto& c : sim.pipe_contacts().contacts()) {
+    if (!c.touching) continue;
+    const Vec3 x = sim.soil.particles.position_m.col(c.particle);
+    const double a = std::atan2(x.z() - o.bedding_m, x.y());
+    const auto k = static_cast<std::size_t>(std::lround(std::fmod(a / (2 * pi) * 16 + 16, 16))) % 16;
+    p[k] += c.normal_force_n / area;
+  }
+  return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    for (int k = 1; k < argc; ++k) {
+      const std::string key = argv[k];
+      auto value = [&] {
+        if (k + 1 >= argc) throw input_error(key, "missing", "a value");
+        return std::string(argv[++k]);
+      };
+      auto number = [&] { return std::stod(value()); };
+      if (key == "--length") o.length_m = number();
+      else if (key == "--width") o.width_m = number();
+      else if (key == "--bedding") o.bedding_m = number();
+      else if (key == "--cover") o.cover_m = number();
+      else if (key == "--pull") o.pull_m = number();
+      else if (key == "--d-min") o.d_min_m = number();
+      else if (key == "--d-max") o.d_max_m = number();
+      else if (key == "--interface-friction") o.interface_friction_deg = number();
+      else if (key == "--packing") o.packing = value();
+      else if (key == "--out") o.out = value();
+      else if (key == "--threads") {
+        const int t = std::stoi(value());
+#if defined(_OPENMP)
+        omp_set_num_threads(t);
+#endif
+        (void)t;
+      } else if (key == "--check") o.check = true;
+      else if (key == "--full") {
+        o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
+      } else
+        throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
+                                         "--packing, --out, --threads, --check, --full");
+    }
+    check::positive("--pull", o.pull_m);
+    check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");
+    if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
+    if (!(o.bedding_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--bedding", o.bedding_m, "> D/2 + 2 d_max (the springline above the floor)");
+    if (!(o.cover_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--cover", o.cover_m, "> D/2 + 2 d_max");
+    std::filesystem::create_directories(o.out);
+    std::printf("axial_pullout (paper 004): slice %.2f m (periodic along the pipe) x %.2f m, springline %.2f m above the floor under %.2f m"
+                " of cover, pipe D %.3f m t %.4f m pulled at %.0f mm/s to %.0f mm; grains %.0f-%.0f mm, %.0f kg/m^3, E %.0f MPa, "
+                "K_T/K_N %.1f, phi %.0f deg, beta_r %.2f, eta_r %.1f, damping %.1f; pipe friction %.0f deg\n",
+                o.length_m, o.width_m, o.bedding_m, o.cover_m, pipe_d, pipe_t, 1e3 * pull_speed, 1e3 * o.pull_m, 1e3 * o.d_min_m,
+                1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, eta_r, damping, o.interface_friction_deg);
+    const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
+
+    Soil soil = make_soil(o);
+    soil.particles = packing.particles;
+    const double start_s = 0.05;  // settle with the pipe's friction on before the pull
+    Sim sim(soil);
+    sim.set_ground(ground::AxialMovement{ground::Ramp{pull_speed, o.pull_m, start_s}}, packing.lo_m, packing.hi_m, 0b011100);
+    add_pipe(sim, o, o.interface_friction_deg);
+    sim.prepare();
+    // the surface and the bulk unit weight of the settled soil give H and gamma of F'_A
+    const auto& p = sim.soil.particles;
+    const double top = dem::surface_height_m(p, 0, o.length_m, -0.5 * o.width_m, 0.5 * o.width_m, 0.95);
+    double mass = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) mass += p.mass_kg[static_cast<Eigen::Index>(i)];
+    const double gamma = mass * 9.81 / (o.length_m * o.width_m * top - pi / 4 * pipe_d * pipe_d * o.length_m);
+    const double depth = top - o.bedding_m, norm = gamma * depth * pi * pipe_d * o.length_m;
+    const double k0 = 1.0 - std::sin(asce_phi * pi / 180.0);
+    const double asce = (1.0 + k0) / 2.0 * std::tan(asce_delta * pi / 180.0);  // eq. 1 over gamma H pi D L
+    std::printf("soil: %zu grains, unit weight %.0f N/m^3 (paper: 16,000), H %.3f m to the springline (H/D %.2f), dt %.3g s, pipe every %d steps\n",
+                p.size(), gamma, depth, depth / pipe_d, sim.soil.dt_s(), sim.beam_every());
+
+    io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts"});
+    io::VtkSeries vtk(o.out, "axial_pullout");
+    io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+    double peak = 0, peak_at = 0, next_frame = 0;
+    std::vector<std::array<double, 2>> curve;  // pipe displacement, F'_A
+    std::array<double, 16> at_rest{}, at_peak{};
+    auto axial_force = [&](const Sim& s) {
+      double f = 0;
+      const auto& l = s.pipe_loads();
+      for (Eigen::Index k = 0; k < l.size() / 6; ++k) f -= l[6 * k];  // the soil's resistance, against the pull
+      return f;
+    };
+    auto observe = [&](const Sim& s) {
+      const double f = axial_force(s), fa = f / norm, u = s.ground_amount_m();
+      series.add({s.time_s(), u, f, fa, static_cast<double>(s.pipe_contacts().touching())});
+      curve.push_back({u, fa});
+      if (s.time_s() < start_s) at_rest = radial_pressure(s, o);
+      if (u > 0 && fa > peak) {
+        peak = fa, peak_at = u;
+        at_peak = radial_pressure(s, o);
+      }
+      if (s.time_s() >= next_frame) {
+        vtk.write(s.soil.particles, s.time_s());
+        pipe_vtk.write(s.pipe(), s.time_s());
+        series.write();
+        next_frame += 0.1;
+      }
+    };
+    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+    sim.run_until(start_s + o.pull_m / pull_speed + 1e-9, observe, every, true);
+    series.write();
+    // post-peak: the mean over the last fifth of the pull
+    double post = 0;
+    int count = 0;
+    for (const auto& [u, fa] : curve)
+      if (u > 0.8 * o.pull_m) post += fa, ++count;
+    post /= std::max(1, count);
+    io::CsvTable pressure(o.out + "/radial_pressure.csv", {"angle_deg", "at_rest_pa", "at_peak_pa"});
+    double mean_rest = 0, mean_peak = 0;
+    for (std::size_t k = 0; k < 16; ++k) {
+      pressure.add({22.5 * static_cast<double>(k), at_rest[k], at_peak[k]});
+      mean_rest += at_rest[k] / 16, mean_peak += at_peak[k] / 16;
+    }
+    pressure.write();
+    // back-calculated K: F_A = gamma H pi D L (1 + K)/2 tan(delta) with the pipe's friction delta
+    const double tan_d = std::tan(o.interface_friction_deg * pi / 180.0);
+    const double k_peak = 2.0 * peak / tan_d - 1.0, k_mean = mean_peak / (gamma * depth);
+    auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
+    std::printf("\n%-34s %10s %10s %8s\n", "", "pipedem", "paper", "diff %");
+    std::printf("%-34s %10.3f %10.3f %8.1f\n", "peak F'_A", peak, 1.0, rel(peak, 1.0));
+    std::printf("%-34s %10.1f %10s %8s\n", "displacement at the peak, mm", 1e3 * peak_at, "9-12", "");
+    std::printf("%-34s %10.3f %10.3f %8.1f\n", "post-peak F'_A (last fifth)", post, 0.89, rel(post, 0.89));
+    std::printf("%-34s %10.3f %10.3f %8s\n", "ASCE 1984 (K0, delta 36 deg)", asce, 0.474, "");
+    std::printf("%-34s %10.2f %10.2f %8.1f\n", "K matching the peak", k_peak, 1.8, rel(k_peak, 1.8));
+    std::printf("%-34s %10.2f %10.2f %8.1f\n", "K from the mean normal stress", k_mean, 1.6, rel(k_mean, 1.6));
+    std::printf("%-34s %10.0f %10s\n", "mean radial pressure at rest, Pa", mean_rest, "");
+    std::printf("%-34s %10.0f %10s\n", "mean radial pressure at peak, Pa", mean_peak, "");
+    std::printf("(the band for the reference resolution: peak F'_A within 0.75-1.25; the pull here ends at %.0f mm)\n", 1e3 * o.pull_m);
+    const std::string plot =
+        "set terminal pngcairo size 1200,550\nset output 'axial_pullout.png'\nset datafile separator ','\nset multiplot layout 1,2\n"
+        "set title 'paper 004 fig. 11: normalized axial force'\nset xlabel 'pipe displacement [mm]'\nset ylabel \"F'_A\"\nset grid\n"
+        "plot 'pullout.csv' using ($2*1000):4 with lines lw 2 title 'pipedem', " + std::to_string(asce) +
+        " with lines dt 2 title 'ASCE 1984', 1.0 with lines dt 3 title 'paper DEM peak'\n"
+        "set title 'paper 004 fig. 13: radial pressure on the pipe'\nset xlabel 'angle from the +y springline [deg] (90 crown, 270 invert)'\n"
+        "set ylabel 'pressure [Pa]'\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
+        "unset multiplot\n";
+    if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
+    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (o.check && !(peak > 1.1 * asce)) {
+      std::fprintf(stderr, "check failed: peak F'_A %.3f is not 10 %% above the ASCE value %.3f\n", peak, asce);
+      return 2;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

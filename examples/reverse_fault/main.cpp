@@ -1,0 +1,292 @@
+// Paper 000's scene, scaled: a steel pipe (bilinear, Newmark with Rayleigh damping) in DEM grains
+// (linear springs and dashpots, Coulomb friction, rolling resistance) across a reverse fault
+// dipping 61 and 45 deg, the hanging wall (x > fault) moving up the dip at 1 m/s.
+//
+//   reverse_fault [--dip 61|45|both] [--length 2.4] [--width 0.5] [--height 0.8] [--burial 0.4]
+//                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
+//                 [--rolling 0.5] [--step-fraction 0.4] [--packing FILE] [--out out/reverse_fault]
+//                 [--threads N] [--check] [--full]
+//
+// --full is the paper's ground, 12 m x 0.8 m x 2 m of 2-6 cm grains (the particle count follows
+// from the porosity, about 0.3 M; the paper's 3.14 M do not fit), 100 elements of 12 cm, burial
+// 1.0 m (not given in the paper), offsets 0.2 and 0.4 m.
+// The packing is built once (random cloud, deposition under gravity, the pipe's volume emptied)
+// and saved as packing.txt; --packing reuses it. --check exits non-zero unless the 45 deg fault
+// gives a peak compressive strain at least 10 % above the 61 deg one and compression lies on the
+// foot wall.
+#include <cstdio>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <pipedem/pipedem.hpp>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace {
+using namespace pipedem;
+using Law = contact::LinearSpringDashpot;
+using Rolling = contact::YadeRolling;
+using Soil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells>;
+using Pipe = beam::Pipe<beam::EulerBernoulli, beam::BilinearSteel, beam::Corotational, beam::Newmark>;
+using Sim = Simulator<Soil, Pipe, ground::DipSlip>;
+// Deposition only: the paper's springs and friction without its dashpots, energy taken out by local
+// damping instead, so that the step is set by the springs (about 10x the damped step): a packing's
+// history does not matter, only its state at rest.
+using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells>;
+
+struct Options {
+  std::vector<double> dips{61.0, 45.0}, offsets_m{0.1, 0.2};
+  double length_m = 2.4, width_m = 0.5, height_m = 0.8, burial_m = 0.4;
+  double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
+  std::string packing, out = "out/reverse_fault";
+  bool check = false;
+};
+
+// paper 000, table 1 (grains) and table 2 (pipe); grain density not given: 2650 kg/m^3 (REFERENCES.md)
+Law paper_law() {
+  Law law;
+  law.normal_stiffness_npm = 1.59e6;
+  law.tangential_stiffness_npm = 4.53e5;
+  law.normal_damping_nspm = 8.53e2;
+  law.tangential_damping_nspm = 4.56e2;
+  law.friction_coefficient = 0.5;
+  law.no_tension = true;
+  return law;
+}
+constexpr double pipe_do = 0.1778, pipe_di = 0.1690, element_m = 0.12;
+// Rayleigh damping alpha 1.631 1/s, beta 0.1083e-3 s (the paper prints "0.1083 x 10^3", REFERENCES.md)
+constexpr double rayleigh_alpha = 1.631, rayleigh_beta = 0.1083e-3;
+
+template <class S = Soil>
+S make_soil(const Options& o) {
+  S soil;
+  soil.law = paper_law();
+  // "rolling constant 0.5" is not defined further: Yade's form with beta_r = eta_r = 0.5 (an option)
+  soil.rolling = {.stiffness_coefficient = o.rolling, .moment_coefficient = o.rolling};
+  soil.time_step.recommended_fraction = o.step_fraction;
+  soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
+  return soil;
+}
+
+Vec3 box_lo(const Options& o) { return {0.0, -0.5 * o.width_m, 0.0}; }
+Vec3 box_hi(const Options& o) { return {o.length_m, 0.5 * o.width_m, o.height_m}; }
+
+/// Random cloud, sedimentation under gravity in the closed container, the pipe's volume emptied,
+/// and a short settling around the hole; saved to out/packing.txt.
+dem::Packing build_packing(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto soil = make_soil<DepositionSoil>(o);
+  soil.law.normal_damping_nspm = soil.law.tangential_damping_nspm = 0.0;
+  soil.integrator.coefficient = 0.7;
+  soil.time_step.recommended_fraction = 0.2;
+  const Vec3 lo = box_lo(o), hi = box_hi(o);
+  const double cloud_fraction = 0.35, settled_fraction = 0.6;
+  const Vec3 cloud_hi(hi.x(), hi.y(), lo.z() + o.height_m * settled_fraction / cloud_fraction);
+  soil.walls = walls::box(lo, cloud_hi, 0b011111);
+  const auto sizes = dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m);
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = o.grain_density, .seed = 11};
+  const auto c = dem::random_cloud(soil.particles, sizes, cloud);
+  std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
+              o.length_m, o.width_m, cloud_hi.z());
+  double shown = -1.0;
+  auto report = [&](const dem::SettleReport& r) {
+    if (r.time_s < shown + 0.02) return;
+    shown = r.time_s;
+    std::printf("\r  settling: t %.3f s, kinetic %.2e, unbalanced %.3f   ", r.time_s, r.kinetic_energy_ratio, r.unbalanced_force_ratio);
+    std::fflush(stdout);
+  };
+  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
+                             [&] { soil.step(); }, report);
+  std::printf("\n  deposited in %.3f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
+  const double coordination = dem::coordination_number(soil);
+  // the ground: grains below the target height; then the pipe's volume emptied
+  const double pipe_z = o.height_m - o.burial_m;
+  soil.particles.erase_if([&](index_t i) { return soil.particles.position_m(2, i) > o.height_m; });
+  dem::remove_inside(soil.particles, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_do});
+  const double n = dem::porosity(soil.particles, Vec3(lo.x() + 0.1, lo.y() + 0.1, 0.1), Vec3(hi.x() - 0.1, hi.y() - 0.1, pipe_z - 0.5 * pipe_do - 0.05));
+  soil.particles.velocity_mps.setZero();
+  soil.particles.spin_radps.setZero();
+  std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f (deposited bed), %.0f s\n", soil.particles.size(), n,
+              coordination, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  dem::save_packing(o.out + "/packing.txt", soil.particles, lo, hi);
+  return {soil.particles, lo, hi};
+}
+
+struct Peaks {
+  double compression = 0, compression_x = 0, tension = 0, tension_x = 0;
+};
+Peaks strain_peaks(const Pipe& pipe) {
+  Peaks p;
+  for (const auto& q : beam::pipe_profile(pipe))
+    for (double e : {q.crown_strain, q.invert_strain}) {
+      if (e < p.compression) p = {e, q.x_m, p.tension, p.tension_x};
+      if (e > p.tension) p = {p.compression, p.compression_x, e, q.x_m};
+    }
+  return p;
+}
+
+/// One dip: the packing around the pipe, the fault at mid-length through the pipe axis.
+std::map<double, Peaks> run_dip(const Options& o, const dem::Packing& packing, double dip) {
+  Soil soil = make_soil(o);
+  soil.particles = packing.particles;
+  const double pipe_z = o.height_m - o.burial_m, settle_s = 0.05;
+  const double x_f = 0.5 * o.length_m;
+  const ground::DipSlip fault{x_f, pipe_z, dip, ground::Sense::reverse, ground::Ramp{1.0, o.offsets_m.back(), settle_s}};
+  Sim sim(soil);
+  sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.6));
+  const beam::BilinearSteel steel{};  // table 2: E 2e11, E_t 1.4e9, yield +-2.41e8 Pa; density 7850 kg/m^3
+  const auto section = beam::AnnularSection::from_diameters(pipe_do, pipe_di);
+  const int elements = std::max(4, static_cast<int>(std::lround(o.length_m / element_m)));
+  auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(o.length_m, 0, pipe_z), elements, section, beam::LinearElastic{steel.young_modulus_pa, 0.3, steel.density_kgm3});
+  PipeSetup<Pipe, Law, Rolling> setup{model, steel, beam::Newmark{0.5, 0.25, rayleigh_alpha, rayleigh_beta},
+                                      {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
+  sim.set_pipe(setup);
+  sim.prepare();
+  std::printf("dip %.0f deg: %zu grains, pipe %d elements of %.2f m at depth %.2f m, dt %.3g s (%.2f of the limit), pipe every %d steps\n",
+              dip, sim.soil.particles.size(), elements, o.length_m / elements, o.burial_m, sim.soil.dt_s(),
+              sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
+  const std::string tag = "dip" + std::to_string(static_cast<int>(dip));
+  io::CsvTable series(o.out + "/" + tag + "_series.csv",
+                      {"time_s", "offset_m", "min_strain", "max_strain", "min_axial_force_n", "pipe_contacts"});
+  io::VtkSeries vtk(o.out, tag);
+  io::PipeVtkSeries pipe_vtk(o.out, tag + "_pipe");
+  std::map<double, Peaks> out;
+  std::size_t next = 0;
+  double next_frame = 0.0;
+  auto observe = [&](const Sim& s) {
+    const auto p = strain_peaks(s.pipe());
+    double n_min = 0;
+    for (const auto& q : beam::pipe_profile(s.pipe())) n_min = std::min(n_min, q.axial_force_n);
+    series.add({s.time_s(), s.ground_amount_m(), p.compression, p.tension, n_min, static_cast<double>(s.pipe_contacts().touching())});
+    if (s.time_s() >= next_frame) {
+      vtk.write(s.soil.particles, s.time_s());
+      pipe_vtk.write(s.pipe(), s.time_s());
+      series.write();
+      next_frame += 0.05;
+    }
+    // within two steps' slip of the offset: the run ends within half a step of the ramp's end
+    while (next < o.offsets_m.size() && s.ground_amount_m() >= o.offsets_m[next] - 2.0 * s.soil.dt_s() * fault.offset.velocity_mps) {
+      out[o.offsets_m[next]] = p;
+      std::ostringstream name;
+      name << o.out << "/profile_" << tag << "_offset" << static_cast<int>(std::lround(1000 * o.offsets_m[next])) << "mm.csv";
+      beam::write_pipe_profile(name.str(), s.pipe());
+      ++next;
+    }
+  };
+  const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+  sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  observe(sim);
+  series.write();
+  return out;
+}
+
+std::vector<double> parse_list(const std::string& s) {
+  std::vector<double> v;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stod(item));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    for (int k = 1; k < argc; ++k) {
+      const std::string key = argv[k];
+      auto value = [&] {
+        if (k + 1 >= argc) throw input_error(key, "missing", "a value");
+        return std::string(argv[++k]);
+      };
+      auto number = [&] { return std::stod(value()); };
+      if (key == "--dip") {
+        const auto v = value();
+        o.dips = v == "both" ? std::vector<double>{61.0, 45.0} : parse_list(v);
+      } else if (key == "--length") o.length_m = number();
+      else if (key == "--width") o.width_m = number();
+      else if (key == "--height") o.height_m = number();
+      else if (key == "--burial") o.burial_m = number();
+      else if (key == "--offsets") o.offsets_m = parse_list(value());
+      else if (key == "--d-min") o.d_min_m = number();
+      else if (key == "--d-max") o.d_max_m = number();
+      else if (key == "--grain-density") o.grain_density = number();
+      else if (key == "--rolling") o.rolling = number();
+      else if (key == "--step-fraction") o.step_fraction = number();
+      else if (key == "--packing") o.packing = value();
+      else if (key == "--out") o.out = value();
+      else if (key == "--threads") {
+        const int t = std::stoi(value());
+#if defined(_OPENMP)
+        omp_set_num_threads(t);
+#endif
+        (void)t;
+      }
+      else if (key == "--check") o.check = true;
+      else if (key == "--full") {
+        o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
+      } else
+        throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
+                                         "--rolling, --step-fraction, --packing, --out, --threads, --check, --full");
+    }
+    for (double d : o.dips)
+      if (!(d > 0.0 && d <= 90.0)) throw input_error("--dip", d, "(0, 90] deg");
+    if (o.offsets_m.empty()) throw input_error("--offsets", "empty", "a list of offsets in m");
+    std::sort(o.offsets_m.begin(), o.offsets_m.end());
+    check::positive("--offsets", o.offsets_m.front());
+    if (!(o.burial_m > 0.5 * pipe_do && o.burial_m < o.height_m - 0.5 * pipe_do - 2 * o.d_max_m))
+      throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the pipe radius and two grains");
+    std::filesystem::create_directories(o.out);
+    std::printf("reverse_fault (paper 000): ground %.2f x %.2f x %.2f m, grains %.0f-%.0f mm of %.0f kg/m^3, pipe %.4f/%.4f m at depth %.2f m,"
+                " hanging wall up the dip at 1 m/s to %.2f m\n",
+                o.length_m, o.width_m, o.height_m, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_density, pipe_do, pipe_di, o.burial_m,
+                o.offsets_m.back());
+    const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
+    std::map<double, std::map<double, Peaks>> result;
+    for (double dip : o.dips) result[dip] = run_dip(o, packing, dip);
+
+    std::printf("\n%-6s %-9s %14s %10s %12s %10s\n", "dip", "offset m", "compression", "at x m", "tension", "at x m");
+    for (const auto& [dip, by_offset] : result)
+      for (const auto& [off, p] : by_offset)
+        std::printf("%-6.0f %-9.2f %14.3e %10.2f %12.3e %10.2f\n", dip, off, p.compression, p.compression_x, p.tension, p.tension_x);
+    std::printf("paper 000 (fig. 2b, no table): compression grows with offset, is larger at 45 than at 61 deg, and lies on the foot wall "
+                "(x < %.2f m here)\n", 0.5 * o.length_m);
+    bool ok = true;
+    if (result.count(45.0) && result.count(61.0) && !result[45.0].empty() && !result[61.0].empty()) {
+      const double c45 = result[45.0].rbegin()->second.compression, c61 = result[61.0].rbegin()->second.compression;
+      std::printf("peak compression 45 / 61 deg at %.2f m: %.3f (paper: > 1)\n", o.offsets_m.back(), c45 / c61);
+      ok = ok && c45 < 1.1 * c61;  // both negative: 45 deg at least 10 % more compressive
+      for (const auto& [dip, by] : result) ok = ok && by.rbegin()->second.compression_x < 0.5 * o.length_m;
+    }
+    // the key figure: crown strain along the pipe for each dip at the largest offset
+    std::ostringstream plot;
+    plot << "set terminal pngcairo size 1100,600\nset output 'reverse_fault.png'\nset datafile separator ','\n"
+         << "set title 'paper 000: crown strain along the pipe at " << o.offsets_m.back() << " m offset'\n"
+         << "set xlabel 'x [m] (fault at " << 0.5 * o.length_m << " m; foot wall left)'\nset ylabel 'crown strain'\nset grid\nplot ";
+    bool first = true;
+    for (double dip : o.dips) {
+      plot << (first ? "" : ", ") << "'profile_dip" << static_cast<int>(dip) << "_offset"
+           << static_cast<int>(std::lround(1000 * o.offsets_m.back())) << "mm.csv' using 3:10 with lines lw 2 title 'dip "
+           << dip << " deg'";
+      first = false;
+    }
+    plot << "\n";
+    if (!io::run_gnuplot(o.out + "/reverse_fault.plt", plot.str())) std::printf("(gnuplot missing: reverse_fault.plt left for later)\n");
+    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (o.check && !ok) {
+      std::fprintf(stderr, "check failed: the 45 deg fault must compress the pipe at least 10 %% more than the 61 deg one, on the foot wall\n");
+      return 2;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
