@@ -13,7 +13,7 @@ add_test(NAME example_soil_springs COMMAND soil_springs --elements-002 56 --elem
 add_executable(fault_types fault_types/main.cpp)
 target_link_libraries(fault_types PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(fault_types PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fault_types)
-add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3
+add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/fault_types/test_out)
 
 add_executable(reverse_fault reverse_fault/main.cpp)

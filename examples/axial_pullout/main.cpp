@@ -1,10 +1,11 @@
 // Paper 004's scene, scaled: a steel pipe (D 0.457 m) pulled along its axis at 50 mm/s through dense
-// sand (Cundall-Strack with Yade's rolling resistance, table 3), the soil deposited under gravity
-// around the pipe. A slice of the chamber, periodic along the pipe, stands
+// sand (Cundall-Strack with Yade's rolling resistance, table 3), the soil built by radius expansion
+// to porosity 0.41 around the pipe and settled under gravity (or deposited under gravity). A slice of the chamber, periodic along the pipe, stands
 // for the pipe's length: the pipe runs through both periodic faces, so no grain meets its ends.
 //
 //   axial_pullout [--length 0.3] [--width 1.4] [--bedding 0.45] [--cover 1.15] [--pull 0.06]
-//                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30]
+//                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--porosity 0.41]
+//                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--out out/axial_pullout] [--threads N] [--check] [--full]
 //
 // --full is the paper's chamber cross-section, 2.5 m wide, 0.7 m of bedding below the springline and
@@ -37,8 +38,8 @@ using Sim = Simulator<Soil, Pipe, ground::AxialMovement>;
 
 struct Options {
   double length_m = 0.3, width_m = 1.4, bedding_m = 0.45, cover_m = 1.15, pull_m = 0.06;
-  double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0;
-  std::string packing, out = "out/axial_pullout";
+  double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41;
+  std::string packing, out = "out/axial_pullout", preparation = "expansion";
   bool check = false;
 };
 
@@ -77,26 +78,52 @@ void add_pipe(S& sim, const Options& o, double friction_deg) {
   sim.set_pipe({model, steel, beam::Newmark{}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, 0, false});
 }
 
-/// A cloud with the pipe's volume kept empty, deposited under gravity around the pipe held still,
-/// the grains above the surface removed; saved to out/packing.txt. (Paper 004 grew the radii to
-/// porosity 0.41 instead; dem::expand_radii does that, but in this scene the growth stores more
-/// elastic energy than the settling takes out, see docs/axial_pullout.md.)
+/// The packing around the pipe held still, saved to out/packing.txt. "expansion" (paper 004): a
+/// sparse cloud with the pipe's volume kept empty, radii grown without friction to the porosity in
+/// the closed box, friction on, the lid lifted away, settling under gravity. "deposition": a cloud
+/// poured under gravity around the pipe, the grains above the surface removed. Both settle with
+/// local damping 0.7 (the state matters, not the history); the pull runs with the paper's 0.2.
 dem::Packing build_packing(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Soil soil = make_soil(o);
+  soil.integrator.coefficient = 0.7;
   const Vec3 lo = box_lo(o), hi = box_hi(o);
-  const double cloud_fraction = 0.32, settled_fraction = 0.58;
-  const Vec3 cloud_hi(hi.x(), hi.y(), lo.z() + (hi.z() - lo.z()) * settled_fraction / cloud_fraction);
+  const bool expansion = o.preparation == "expansion";
+  const double cloud_fraction = expansion ? 0.3 : 0.32, settled_fraction = 0.58;
+  const Vec3 cloud_hi(hi.x(), hi.y(), expansion ? hi.z() : lo.z() + (hi.z() - lo.z()) * settled_fraction / cloud_fraction);
   const dem::CylinderKeepOut pipe{Vec3(0, 0, o.bedding_m), Vec3(1, 0, o.bedding_m), 0.5 * pipe_d};
   dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = 4};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud, pipe);
-  std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m around the pipe, deposited under gravity\n",
+  std::printf("packing (%s): %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m around the pipe\n", o.preparation.c_str(),
               c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.length_m, o.width_m, cloud_hi.z());
   std::fflush(stdout);
+  if (expansion) soil.walls = walls::box(lo, hi, 1u << walls::z_high);  // the lid closes the box while the radii grow
   Simulator<Soil, Pipe, ground::Still> sim(soil);
   sim.set_ground({}, lo, cloud_hi, 0b011100);  // y faces and floor; periodic along x
   add_pipe(sim, o, phi_micro);
   sim.prepare();
+  const double pipe_volume = pi / 4 * pipe_d * pipe_d * o.length_m;
+  if (expansion) {
+    // the porosity is of the soil's volume, the box less the pipe's
+    const double box = (hi - lo).prod(), target_box = 1.0 - (1.0 - o.porosity) * (box - pipe_volume) / box;
+    sim.soil.law.friction_angle_deg = 0.0;
+    sim.soil.law.prepare();
+    const double n = dem::expand_radii(sim.soil, lo, hi, {.target_porosity = target_box, .stages = 100, .steps_per_stage = 60, .final_relaxations = 30},
+                                       [&] { sim.step(); });
+    std::printf("  radius expansion: box porosity %.3f (target %.3f), coordination %.2f, %.0f s\n", n, target_box,
+                dem::coordination_number(sim.soil), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    // the lid lifted away while still frictionless: the stress the growth stored is released
+    // upward within a few wave transits (velocities zeroed every 100 steps), before friction could
+    // lock it in around the pipe; then friction on
+    sim.soil.walls[0].point_m.z() += 100.0;
+    for (int round = 0; round < 20; ++round) {
+      sim.soil.particles.velocity_mps.setZero();
+      sim.soil.particles.spin_radps.setZero();
+      for (int k = 0; k < 100; ++k) sim.step();
+    }
+    sim.soil.law.friction_angle_deg = phi_micro;
+    sim.soil.law.prepare();
+  }
   double shown = -1;
   auto progress = [&](const dem::SettleReport& s) {
     if (s.time_s < shown + 0.05) return;
@@ -104,18 +131,19 @@ dem::Packing build_packing(const Options& o) {
     std::printf("\r  settling: t %.2f s, kinetic %.2e, unbalanced %.3f   ", s.time_s, s.kinetic_energy_ratio, s.unbalanced_force_ratio);
     std::fflush(stdout);
   };
-  const auto r = dem::settle(sim.soil, {.max_time_s = 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.3},
+  // the unbalanced force is over the weight: deep in a packing the contact forces are tens of weights
+  const auto r = dem::settle(sim.soil, {.max_time_s = expansion ? 1.0 : 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
                              [&] { sim.step(); }, progress);
   const double coordination = dem::coordination_number(sim.soil);
   auto& p = sim.soil.particles;
-  p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
+  if (!expansion) p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
   double v = 0;
   for (std::size_t i = 0; i < p.size(); ++i) v += 4.0 / 3.0 * pi * std::pow(p.radius_m[static_cast<Eigen::Index>(i)], 3);
   const double top = dem::surface_height_m(p, lo.x(), hi.x(), lo.y(), hi.y(), 0.95);
-  std::printf("\n  settled in %.2f s%s: %zu grains kept below z = %.2f m, porosity %.3f of the soil (paper 004: 0.41), "
-              "coordination %.2f (paper: 5.5 in its element tests), %.0f s\n",
-              r.time_s, r.converged ? "" : " (not fully at rest)", p.size(), hi.z(),
-              1.0 - v / (o.length_m * o.width_m * top - pi / 4 * pipe_d * pipe_d * o.length_m), coordination,
+  std::printf("\n  settled in %.2f s%s: %zu grains of %.1f-%.1f mm, surface at z = %.3f m, porosity %.3f of the soil below it "
+              "(paper 004: 0.41), coordination %.2f (paper: 5.5 in its element tests), %.0f s\n",
+              r.time_s, r.converged ? "" : " (not fully at rest)", p.size(), 2e3 * p.min_radius(), 2e3 * p.max_radius(), top,
+              1.0 - v / (o.length_m * o.width_m * top - pipe_volume), coordination,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   p.velocity_mps.setZero();
   p.spin_radps.setZero();
@@ -160,6 +188,8 @@ int main(int argc, char** argv) {
       else if (key == "--d-min") o.d_min_m = number();
       else if (key == "--d-max") o.d_max_m = number();
       else if (key == "--interface-friction") o.interface_friction_deg = number();
+      else if (key == "--porosity") o.porosity = number();
+      else if (key == "--preparation") o.preparation = value();
       else if (key == "--packing") o.packing = value();
       else if (key == "--out") o.out = value();
       else if (key == "--threads") {
@@ -173,9 +203,11 @@ int main(int argc, char** argv) {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
       } else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
-                                         "--packing, --out, --threads, --check, --full");
+                                         "--porosity, --preparation, --packing, --out, --threads, --check, --full");
     }
     check::positive("--pull", o.pull_m);
+    check::in_range("--porosity", o.porosity, 0.3, 0.6, "[0.3, 0.6]");
+    if (o.preparation != "expansion" && o.preparation != "deposition") throw input_error("--preparation", o.preparation, "expansion or deposition");
     check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     if (!(o.bedding_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--bedding", o.bedding_m, "> D/2 + 2 d_max (the springline above the floor)");

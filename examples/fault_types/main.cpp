@@ -1,16 +1,22 @@
 // Paper 002's scene, scaled: an elastic HDPE pipe buried in DEM grains (Cundall-Strack, Yade's law)
 // across a vertical, reverse or normal fault, beside the ALA spring baseline of the same scene.
 //
-//   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.3] [--offset 0.15]
-//               [--settle 0.8] [--threads N] [--out out/fault_types] [--vtk-every 0.05] [--full]
+//   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
+//               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--full] [--batch] [--check]
 //
-// --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the height to
-// 0.6 m; grains stay 4 cm, the pipe stays 0.125 m. --full is the paper's box (14 x 1 x 1 m, about
-// 250,000 grains of 4 cm at the settled porosity), burial and offset (0.30 m).
+// --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the width to
+// 0.5 m; the ground stays 1 m deep, grains 4 cm, the pipe 0.125 m. --full is the paper's box (14 x
+// 1 x 1 m, about 250,000 grains of 4 cm at the settled porosity) and offset (0.30 m). --batch runs the
+// paper's nine cases (vertical, reverse, normal at burial 0.3, 0.6, 0.9 m) one after the other, each
+// in its own folder, and prints their key numbers in one table (batch.csv). --check exits non-zero
+// unless the DEM pipe is compressed (reverse) or stretched (normal, vertical) with a 10 % margin.
 // Prints a progress line; writes fault_types.csv (time series), the pipe profiles of DEM and
 // springs, VTK frames of grains and pipe (fault_types.pvd, pipe.pvd) and fault_types.png.
 #include <cstdio>
 #include <algorithm>
+#include <chrono>
+#include <utility>
+#include <vector>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -27,8 +33,31 @@ using SpringPipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::S
 
 struct Options {
   std::string fault = "reverse", out = "out/fault_types";
-  double scale = 0.2, burial_m = 0.3, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05;
-  bool full = false;
+  double scale = 0.2, burial_m = 0.6, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05;
+  bool full = false, batch = false, check = false;
+};
+
+/// Key numbers of one case: the peak |M_y| on each side of the fault and the axial force of
+/// largest magnitude (signed, tension > 0), for DEM and for springs.
+struct Peaks {
+  double moment_foot_nm = 0, moment_hanging_nm = 0, axial_n = 0, axial_max_n = 0, axial_min_n = 0;
+};
+template <class P>
+Peaks peaks_of(const P& pipe, double fault_x) {
+  Peaks k{0, 0, 0, -1e300, 1e300};
+  for (const auto& q : beam::pipe_profile(pipe)) {
+    auto& m = q.x_m < fault_x ? k.moment_foot_nm : k.moment_hanging_nm;
+    m = std::max(m, std::abs(q.moment_y_nm));
+    if (std::abs(q.axial_force_n) > std::abs(k.axial_n)) k.axial_n = q.axial_force_n;
+    k.axial_max_n = std::max(k.axial_max_n, q.axial_force_n);
+    k.axial_min_n = std::min(k.axial_min_n, q.axial_force_n);
+  }
+  return k;
+}
+struct CaseResult {
+  Peaks dem, springs;
+  std::size_t grains = 0;
+  double wall_s = 0;
 };
 
 // paper 002 tables 1 and 2; HDPE density not given (950 kg/m^3, REFERENCES.md)
@@ -36,7 +65,8 @@ constexpr double grain_d = 0.040, grain_density = 2400.0, grain_e = 3.0e7, grain
 constexpr double pipe_d = 0.125, pipe_t = 0.0114, pipe_e = 1.0e9, pipe_nu = 0.46, pipe_density = 950.0, coating_f = 0.6;
 
 template <class G>
-int run(const Options& o, const G& fault, double length, double width, double height, double pipe_z) {
+CaseResult run(const Options& o, const G& fault, double length, double width, double height, double pipe_z) {
+  const auto t0 = std::chrono::steady_clock::now();
   const Vec3 lo(0, -0.5 * width, 0), hi(length, 0.5 * width, 1.8 * height);
   Soil soil;
   soil.warn = [](const std::string&) {};
@@ -112,31 +142,33 @@ int run(const Options& o, const G& fault, double length, double width, double he
     sim.run_until(fault.duration_s() + 0.05, observe, every, true);
   } catch (const instability_error& e) {
     series.write();
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
+    throw;
   }
   series.write();
   node_history.write();
   beam::write_pipe_profile(o.out + "/profile_dem.csv", sim.pipe());
   coupling::write_pipe_loads(o.out + "/pipe_loads.csv", sim);
 
-  // the spring baseline of the same scene: ALA springs from the settled ground's bulk density
-  double mass = 0;
-  std::vector<double> tops;
-  for (index_t i = 0; i < n; ++i) {
-    const Vec3 x = sim.soil.particles.position_m.col(i);
-    if (x.x() > 0.1 * length && x.x() < 0.3 * length) tops.push_back(x.z() + sim.soil.particles.radius_m[i]);  // foot wall, away from the fault
-    if (x.x() > 0.2 * length && x.x() < 0.8 * length && x.z() < pipe_z - 0.5 * pipe_d && x.z() > 0.1) mass += sim.soil.particles.mass_kg[i];
+  // the spring baseline of the same scene: ALA springs from the settled ground's bulk density,
+  // measured (sphere volumes clipped exactly) in the middle 60 % of the length above and below the
+  // pipe's band, and the surface on the foot wall away from the fault
+  const double r_pipe = 0.5 * pipe_d;
+  double solid = 0, volume = 0;
+  for (const auto& [z0, z1] : {std::pair{0.05, pipe_z - r_pipe - 0.03}, std::pair{pipe_z + r_pipe + 0.03, 0.85 * height}}) {
+    if (z1 - z0 < 0.05) continue;
+    const Vec3 a(0.2 * length, lo.y() + 0.05, z0), b(0.8 * length, hi.y() - 0.05, z1);
+    const double v = (b - a).prod();
+    solid += (1.0 - dem::porosity(sim.soil.particles, a, b)) * v;
+    volume += v;
   }
-  std::sort(tops.begin(), tops.end());
+  const double bulk = grain_density * solid / volume;
+  const double top = dem::surface_height_m(sim.soil.particles, 0.1 * length, 0.3 * length, lo.y(), hi.y());
   std::size_t outside = 0;
   for (index_t i = 0; i < n; ++i) {
     const Vec3 x = sim.soil.particles.position_m.col(i);
     outside += x.x() < lo.x() - 0.2 || x.x() > hi.x() + 0.2 || std::abs(x.y()) > 0.5 * width + 0.05 || x.z() < lo.z() - 0.2 || x.z() > hi.z();
   }
   std::printf("grains outside the container at the end: %zu of %zu\n", outside, n);
-  const double top = tops.empty() ? pipe_z : tops[tops.size() * 98 / 100];  // the surface, not a stray grain
-  const double sample = 0.6 * length * width * (pipe_z - 0.5 * pipe_d - 0.1), bulk = mass / sample;
   const double burial = top - pipe_z;
   std::printf("settled ground: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), surface at z = %.3f m, burial %.3f m\n", bulk,
               1.0 - bulk / grain_density, top, burial);
@@ -144,20 +176,12 @@ int run(const Options& o, const G& fault, double length, double width, double he
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);
   baseline.run((fault.duration_s() - o.settle_s) / 60.0, {}, fault.duration_s());
   beam::write_pipe_profile(o.out + "/profile_springs.csv", baseline.pipe());
-  auto peaks = [](const auto& pipe) {
-    std::array<double, 4> p{-1e300, 1e300, -1e300, 1e300};
-    for (const auto& q : beam::pipe_profile(pipe)) {
-      p[0] = std::max(p[0], q.moment_y_nm);
-      p[1] = std::min(p[1], q.moment_y_nm);
-      p[2] = std::max(p[2], q.axial_force_n);
-      p[3] = std::min(p[3], q.axial_force_n);
-    }
-    return p;
-  };
-  const auto d = peaks(sim.pipe()), sp = peaks(baseline.pipe());
-  std::printf("%-8s %12s %12s %12s %12s\n", "", "M+ N m", "M- N m", "N max N", "N min N");
-  std::printf("%-8s %12.1f %12.1f %12.1f %12.1f\n%-8s %12.1f %12.1f %12.1f %12.1f\n", "DEM", d[0], d[1], d[2], d[3], "springs", sp[0], sp[1],
-              sp[2], sp[3]);
+  CaseResult result{peaks_of(sim.pipe(), 0.5 * length), peaks_of(baseline.pipe(), 0.5 * length), n, 0.0};
+  const auto& d = result.dem;
+  const auto& sp = result.springs;
+  std::printf("%-8s %14s %14s %12s %12s\n", "", "|M| foot N m", "|M| hang. N m", "N max N", "N min N");
+  std::printf("%-8s %14.1f %14.1f %12.1f %12.1f\n%-8s %14.1f %14.1f %12.1f %12.1f\n", "DEM", d.moment_foot_nm, d.moment_hanging_nm,
+              d.axial_max_n, d.axial_min_n, "springs", sp.moment_foot_nm, sp.moment_hanging_nm, sp.axial_max_n, sp.axial_min_n);
   const std::string plot =
       "set terminal pngcairo size 1200,800\nset output 'fault_types.png'\nset datafile separator ','\n"
       "set multiplot layout 2,1 title 'paper 002 (" + o.fault + " fault, scaled): DEM against ALA springs'\n"
@@ -165,7 +189,24 @@ int run(const Options& o, const G& fault, double length, double width, double he
       "set ylabel 'N [N]'\nset xlabel 'x [m]'\nplot 'profile_dem.csv' using 3:7 with lines lw 2 title 'DEM', 'profile_springs.csv' using 3:7 with lines title 'springs'\n"
       "unset multiplot\n";
   if (!io::run_gnuplot(o.out + "/fault_types.plt", plot)) std::printf("(gnuplot missing: fault_types.plt left for later)\n");
-  return 0;
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("wall time %.0f s\n", result.wall_s);
+  return result;
+}
+
+CaseResult run_case(Options o, const std::string& fault, double burial) {
+  o.fault = fault;
+  o.burial_m = burial;
+  const double length = 14.0 * o.scale, width = o.full ? 1.0 : 0.5, height = 1.0;  // the paper's 1 m of ground
+  if (!(o.burial_m > 0.5 * pipe_d && o.burial_m < height - 0.5 * pipe_d - 0.02))
+    throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the radius and 2 cm");
+  const double pipe_z = height - o.burial_m;
+  const ground::Ramp ramp{0.5, o.offset_m, o.settle_s};
+  if (fault == "vertical") return run(o, ground::VerticalDislocation{0.5 * length, ramp}, length, width, height, pipe_z);
+  if (fault == "reverse" || fault == "normal")
+    return run(o, ground::DipSlip{0.5 * length, pipe_z, 45.0, fault == "reverse" ? ground::Sense::reverse : ground::Sense::normal, ramp},
+               length, width, height, pipe_z);
+  throw input_error("--fault", fault, "vertical, reverse or normal");
 }
 }  // namespace
 
@@ -186,23 +227,52 @@ int main(int argc, char** argv) {
       else if (key == "--out") o.out = value();
       else if (key == "--vtk-every") o.vtk_every_s = std::stod(value());
       else if (key == "--full") o.full = true;
-      else throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --full");
+      else if (key == "--batch") o.batch = true;
+      else if (key == "--check") o.check = true;
+      else throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --full, --batch, --check");
     }
     if (o.full) {
       o.scale = 1.0;
       o.offset_m = 0.30;
     }
     check::in_range("--scale", o.scale, 0.05, 1.0, "[0.05, 1]");
-    const double length = 14.0 * o.scale, width = o.full ? 1.0 : 0.5, height = o.full ? 1.0 : 0.6;
-    if (!(o.burial_m > 0.5 * pipe_d && o.burial_m < height - 0.5 * pipe_d - 0.05))
-      throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height");
-    const double pipe_z = height - o.burial_m;
-    const ground::Ramp ramp{0.5, o.offset_m, o.settle_s};
-    if (o.fault == "vertical") return run(o, ground::VerticalDislocation{0.5 * length, ramp}, length, width, height, pipe_z);
-    if (o.fault == "reverse" || o.fault == "normal")
-      return run(o, ground::DipSlip{0.5 * length, pipe_z, 45.0, o.fault == "reverse" ? ground::Sense::reverse : ground::Sense::normal, ramp},
-                 length, width, height, pipe_z);
-    throw input_error("--fault", o.fault, "vertical, reverse or normal");
+    if (!o.batch) {
+      const auto r = run_case(o, o.fault, o.burial_m);
+      if (o.check) {
+        // the direction: reverse compresses the pipe, normal and vertical stretch it (paper 002)
+        const double c = -r.dem.axial_min_n, t = r.dem.axial_max_n;
+        const bool ok = o.fault == "reverse" ? c > 1.1 * std::max(t, 0.0) : t > 1.1 * std::max(c, 0.0);
+        if (!ok) {
+          std::fprintf(stderr, "check failed: %s fault, most compressive %.1f N, most tensile %.1f N\n", o.fault.c_str(), -c, t);
+          return 2;
+        }
+      }
+      return 0;
+    }
+    // the nine cases of paper 002 as one batch, each in its own folder
+    const std::string root = o.out;
+    io::CsvTable table(root + "/batch.csv", {"fault", "burial_m", "grains", "dem_moment_foot_nm", "dem_moment_hanging_nm", "dem_axial_n",
+                                             "springs_moment_foot_nm", "springs_moment_hanging_nm", "springs_axial_n", "wall_s"});
+    std::vector<std::pair<std::string, CaseResult>> all;
+    const char* faults[] = {"vertical", "reverse", "normal"};
+    for (int f = 0; f < 3; ++f)
+      for (const double h : {0.3, 0.6, 0.9}) {
+        Options c = o;
+        char dir[64];
+        std::snprintf(dir, sizeof dir, "/%s_%.1f", faults[f], h);
+        c.out = root + dir;
+        const auto r = run_case(c, faults[f], h);
+        table.add({static_cast<double>(f), h, static_cast<double>(r.grains), r.dem.moment_foot_nm, r.dem.moment_hanging_nm, r.dem.axial_n,
+                   r.springs.moment_foot_nm, r.springs.moment_hanging_nm, r.springs.axial_n, r.wall_s});
+        table.write();
+        all.emplace_back(std::string(faults[f]) + " " + std::to_string(h).substr(0, 3), r);
+      }
+    std::printf("\npaper 002, nine cases (fault 0 vertical, 1 reverse, 2 normal in batch.csv)\n%-14s %10s %10s %10s | %10s %10s %10s\n", "case",
+                "DEM |M|ft", "|M|hw", "N", "springs", "|M|hw", "N");
+    for (const auto& [name, r] : all)
+      std::printf("%-14s %10.0f %10.0f %10.0f | %10.0f %10.0f %10.0f\n", name.c_str(), r.dem.moment_foot_nm, r.dem.moment_hanging_nm,
+                  r.dem.axial_n, r.springs.moment_foot_nm, r.springs.moment_hanging_nm, r.springs.axial_n);
+    return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
