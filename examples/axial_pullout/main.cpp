@@ -75,7 +75,11 @@ template <class S>
 void add_pipe(S& sim, const Options& o, double friction_deg) {
   auto model = beam::Model::straight(Vec3(-0.2, 0, o.bedding_m), Vec3(o.length_m + 0.2, 0, o.bedding_m), 4, pipe_section, steel);
   const Law surface{grain_e, stiffness_ratio, friction_deg};
-  sim.set_pipe({model, steel, beam::Newmark{}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, 0, false});
+  // stiffness-proportional Rayleigh damping (beta 2e-4 s, as examples/fault_types): without it the
+  // staggered coupling pumps energy into the undamped pipe and the soil around it never comes to
+  // rest (measured: unbalanced force growing from 2 to 46 times the weight in 0.25 s); a rigid pull
+  // is not damped by it
+  sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, 0, false});
 }
 
 /// The packing around the pipe held still, saved to out/packing.txt. "expansion" (paper 004): a

@@ -161,6 +161,7 @@ class Simulator {
  private:
   void prepare_pipe() {
     if constexpr (has_pipe) {
+      if (!setup_) throw input_error("pipe", "not set", "set_pipe(...) before the first step (or none in the Pipe slot)");
       auto& s = *setup_;
       s.model.validate();
       check_pipe_inside_particles(s.model);
