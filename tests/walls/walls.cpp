@@ -71,4 +71,30 @@ TEST_CASE("a collision across the periodic boundary equals the same collision in
   CHECK(open(1, 0) < 0.0);  // they did collide and bounce
   CHECK((open - across).cwiseAbs().maxCoeff() < 1e-12);
 }
+
+TEST_CASE("a floor part moving along the periodic axis carries a sphere across the periodic face") {
+  // the floor of a periodic box, moving along the axis at 5 cm/s (paper 001's basement halves):
+  // without end along the axis, it holds a sphere that rolls with it through the periodic face
+  // and one behind it that a finite floor would have left at the face
+  using S = dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>>;
+  S soil;
+  soil.law = {.normal_stiffness_npm = 1e4, .tangential_stiffness_npm = 3e3, .normal_damping_nspm = 0.5, .tangential_damping_nspm = 0.2,
+              .friction_coefficient = 0.5};
+  soil.periodic = {-0.1, 0.1};
+  soil.walls = walls::box(Vec3(0, -0.1, 0), Vec3(0.2, 0.1, 0.2), 1u << walls::z_low);
+  soil.walls[0].velocity_mps = Vec3(0, 0.05, 0);
+  soil.particles.add(Vec3(0.05, 0.09, 0.0099), 0.01, 2500);
+  soil.particles.add(Vec3(0.15, -0.095, 0.0099), 0.01, 2500);
+  soil.time_step.time_step_s = 2e-5;
+  soil.run(200000);  // 4 s: the floor moves 0.2 m, a whole period
+  for (id_t k = 0; k < 2; ++k) {
+    const index_t i = soil.index_of(k);
+    // at rest on the floor (the weight on k = 1e4 N/m sinks it by m g / k = 1.0e-5 m)
+    CHECK(soil.particles.position_m(2, i) == doctest::Approx(0.01 - 1.03e-5).epsilon(1e-4));
+    // in the floor's frame the sphere starts sliding back at v_f; friction keeps its angular
+    // momentum about the contact, m v_f R = (m R^2 + 2/5 m R^2) w, so it ends rolling back at
+    // 5/7 v_f: 2/7 v_f forward in the lab
+    CHECK(soil.particles.velocity_mps(1, i) == doctest::Approx(2.0 / 7.0 * 0.05).epsilon(0.01));
+  }
+}
 }  // namespace walls_test

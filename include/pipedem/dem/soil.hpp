@@ -124,6 +124,17 @@ class Soil {
     if constexpr (has_periodic) periodic.validate();
     for (int k = 0; k < 3; ++k) check::finite("gravity_mps2", gravity_mps2[k]);
     for (const auto& w : walls) w.validate();
+    if constexpr (has_periodic) {
+      // a wall whose plane contains the periodic axis runs on without end along it: a part that
+      // moves along the axis (paper 001's basement halves) would otherwise open a gap at the
+      // periodic faces through which grains fall
+      Vec3 e = Vec3::Zero();
+      e[Periodic::axis] = 1.0;
+      for (auto& w : walls) {
+        if (std::abs(w.u_axis.dot(e)) > 0.999) w.half_u_m = std::numeric_limits<double>::infinity();
+        if (std::abs(w.v_axis.dot(e)) > 0.999) w.half_v_m = std::numeric_limits<double>::infinity();
+      }
+    }
     check_particles();
     if constexpr (requires { search.choose_skin(1.0); }) search.choose_skin(particles.max_radius());
     check::non_negative("search.skin_m", search.skin_m());
