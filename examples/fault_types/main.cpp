@@ -23,6 +23,8 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/cli.hpp"
+
 namespace {
 using namespace pipedem;
 using Law = contact::CundallStrack;
@@ -213,19 +215,18 @@ CaseResult run_case(Options o, const std::string& fault, double burial) {
 int main(int argc, char** argv) {
   Options o;
   try {
-    for (int k = 1; k < argc; ++k) {
-      const std::string key = argv[k];
-      auto value = [&] {
-        if (k + 1 >= argc) throw input_error(key, "missing", "a value");
-        return std::string(argv[++k]);
-      };
+    examples::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& key = args.key();
+      auto value = [&] { return args.value(); };
+      auto number = [&] { return args.number(); };
       if (key == "--fault") o.fault = value();
-      else if (key == "--scale") o.scale = std::stod(value());
-      else if (key == "--burial") o.burial_m = std::stod(value());
-      else if (key == "--offset") o.offset_m = std::stod(value());
-      else if (key == "--settle") o.settle_s = std::stod(value());
+      else if (key == "--scale") o.scale = number();
+      else if (key == "--burial") o.burial_m = number();
+      else if (key == "--offset") o.offset_m = number();
+      else if (key == "--settle") o.settle_s = number();
       else if (key == "--out") o.out = value();
-      else if (key == "--vtk-every") o.vtk_every_s = std::stod(value());
+      else if (key == "--vtk-every") o.vtk_every_s = number();
       else if (key == "--full") o.full = true;
       else if (key == "--batch") o.batch = true;
       else if (key == "--check") o.check = true;

@@ -25,9 +25,8 @@
 
 #include <pipedem/pipedem.hpp>
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
+#include "../common/cli.hpp"
+
 
 namespace {
 using namespace pipedem;
@@ -95,13 +94,7 @@ dem::Packing build_packing(const Options& o) {
   const auto c = dem::random_cloud(soil.particles, sizes, cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               o.length_m, o.width_m, cloud_hi.z());
-  double shown = -1.0;
-  auto report = [&](const dem::SettleReport& r) {
-    if (r.time_s < shown + 0.02) return;
-    shown = r.time_s;
-    std::printf("\r  settling: t %.3f s, kinetic %.2e, unbalanced %.3f   ", r.time_s, r.kinetic_energy_ratio, r.unbalanced_force_ratio);
-    std::fflush(stdout);
-  };
+  auto report = examples::settle_progress(0.02);
   const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
                              [&] { soil.step(); }, report);
   std::printf("\n  deposited in %.3f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
@@ -200,13 +193,11 @@ int main(int argc, char** argv) {
   Options o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    for (int k = 1; k < argc; ++k) {
-      const std::string key = argv[k];
-      auto value = [&] {
-        if (k + 1 >= argc) throw input_error(key, "missing", "a value");
-        return std::string(argv[++k]);
-      };
-      auto number = [&] { return std::stod(value()); };
+    examples::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& key = args.key();
+      auto value = [&] { return args.value(); };
+      auto number = [&] { return args.number(); };
       if (key == "--dip") {
         const auto v = value();
         o.dips = v == "both" ? std::vector<double>{61.0, 45.0} : parse_list(v);
@@ -222,13 +213,7 @@ int main(int argc, char** argv) {
       else if (key == "--step-fraction") o.step_fraction = number();
       else if (key == "--packing") o.packing = value();
       else if (key == "--out") o.out = value();
-      else if (key == "--threads") {
-        const int t = std::stoi(value());
-#if defined(_OPENMP)
-        omp_set_num_threads(t);
-#endif
-        (void)t;
-      }
+      else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--full") {
         o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
