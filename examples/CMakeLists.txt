@@ -27,3 +27,6 @@ add_test(NAME example_reverse_fault COMMAND reverse_fault --length 1.2 --width 0
 add_executable(axial_pullout axial_pullout/main.cpp)
 target_link_libraries(axial_pullout PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(axial_pullout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout)
+# the direction at a tiny size: the dense soil's peak F'_A at least 10 % above the ASCE (1984) value
+add_test(NAME example_axial_pullout COMMAND axial_pullout --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01
+         --d-min 0.04 --d-max 0.06 --check --out ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/test_out)

@@ -1,10 +1,13 @@
 // Paper 004's scene, scaled: a steel pipe (D 0.457 m) pulled along its axis at 50 mm/s through dense
 // sand (Cundall-Strack with Yade's rolling resistance, table 3), the soil built by radius expansion
-// to porosity 0.41 around the pipe and settled under gravity (or deposited under gravity). A slice of the chamber, periodic along the pipe, stands
-// for the pipe's length: the pipe runs through both periodic faces, so no grain meets its ends.
+// to porosity 0.41 around the pipe and settled under gravity (or deposited under gravity). A slice
+// of the chamber, periodic along the pipe, stands for the pipe's length: the pipe runs through both
+// periodic faces, so no grain meets its ends; the slice's floor and side walls hold the soil back
+// during the pull (--wall-friction), as the chamber's front wall did.
 //
 //   axial_pullout [--length 0.3] [--width 1.4] [--bedding 0.45] [--cover 1.15] [--pull 0.06]
-//                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--porosity 0.41]
+//                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--wall-friction 35]
+//                 [--porosity 0.41]
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--out out/axial_pullout] [--threads N] [--check] [--full]
 //
@@ -24,9 +27,8 @@
 
 #include <pipedem/pipedem.hpp>
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
+#include "../common/cli.hpp"
+
 
 namespace {
 using namespace pipedem;
@@ -36,13 +38,6 @@ using Soil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCe
 using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::SmallDisplacement, beam::Newmark>;
 using Sim = Simulator<Soil, Pipe, ground::AxialMovement>;
 
-struct Options {
-  double length_m = 0.3, width_m = 1.4, bedding_m = 0.45, cover_m = 1.15, pull_m = 0.06;
-  double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41;
-  std::string packing, out = "out/axial_pullout", preparation = "expansion";
-  bool check = false;
-};
-
 // paper 004, table 3; the pipe 457 mm x 12.7 mm (the text's 46 mm is a typo, REFERENCES.md)
 constexpr double grain_density = 2720.0, grain_e = 150e6, stiffness_ratio = 0.7, phi_micro = 35.0, beta_r = 0.15, eta_r = 1.0,
                  damping = 0.2;
@@ -50,12 +45,21 @@ constexpr double pipe_d = 0.457, pipe_t = 0.0127, pull_speed = 0.05;
 // ASCE (1984), paper 004 eq. 1 and sec. "Comparison": K0 = 1 - sin 44 deg, delta = 36 deg
 constexpr double asce_phi = 44.0, asce_delta = 36.0;
 
-Soil make_soil(const Options& o) {
+struct Options {
+  double length_m = 0.3, width_m = 1.4, bedding_m = 0.45, cover_m = 1.15, pull_m = 0.06;
+  double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41, wall_friction_deg = phi_micro;
+  std::string packing, out = "out/axial_pullout", preparation = "expansion";
+  bool check = false;
+};
+
+/// wall_friction_deg: 0 while the packing is built (smooth chamber walls, paper 004); during the pull
+/// the floor and side walls of the slice hold the soil back, as the chamber's front wall did
+Soil make_soil(const Options& o, double wall_friction_deg) {
   Soil soil;
   soil.law = {grain_e, stiffness_ratio, phi_micro};
-  Law smooth = soil.law;
-  smooth.friction_angle_deg = 0.0;  // no friction on the chamber walls (paper 004)
-  soil.wall_law = smooth;
+  Law wall = soil.law;
+  wall.friction_angle_deg = wall_friction_deg;
+  soil.wall_law = wall;
   soil.rolling = {.stiffness_coefficient = beta_r, .moment_coefficient = eta_r};
   soil.integrator.coefficient = damping;
   soil.periodic = {0.0, o.length_m};
@@ -84,12 +88,13 @@ void add_pipe(S& sim, const Options& o, double friction_deg) {
 
 /// The packing around the pipe held still, saved to out/packing.txt. "expansion" (paper 004): a
 /// sparse cloud with the pipe's volume kept empty, radii grown without friction to the porosity in
-/// the closed box, friction on, the lid lifted away, settling under gravity. "deposition": a cloud
+/// the closed box, shrunk until the stress the growth stored is gone, the lid lifted away, friction
+/// on, settling under gravity. "deposition": a cloud
 /// poured under gravity around the pipe, the grains above the surface removed. Both settle with
 /// local damping 0.7 (the state matters, not the history); the pull runs with the paper's 0.2.
 dem::Packing build_packing(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  Soil soil = make_soil(o);
+  Soil soil = make_soil(o, 0.0);
   soil.integrator.coefficient = 0.7;
   const Vec3 lo = box_lo(o), hi = box_hi(o);
   const bool expansion = o.preparation == "expansion";
@@ -112,29 +117,41 @@ dem::Packing build_packing(const Options& o) {
     const double box = (hi - lo).prod(), target_box = 1.0 - (1.0 - o.porosity) * (box - pipe_volume) / box;
     sim.soil.law.friction_angle_deg = 0.0;
     sim.soil.law.prepare();
-    const double n = dem::expand_radii(sim.soil, lo, hi, {.target_porosity = target_box, .stages = 100, .steps_per_stage = 60, .final_relaxations = 30},
+    const double n_grown = dem::expand_radii(sim.soil, lo, hi, {.target_porosity = target_box, .stages = 100, .steps_per_stage = 60, .final_relaxations = 30},
                                        [&] { sim.step(); });
-    std::printf("  radius expansion: box porosity %.3f (target %.3f), coordination %.2f, %.0f s\n", n, target_box,
+    std::printf("  radius expansion: box porosity %.3f (target %.3f), coordination %.2f, %.0f s\n", n_grown, target_box,
                 dem::coordination_number(sim.soil), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    // the lid lifted away while still frictionless: the stress the growth stored is released
-    // upward within a few wave transits (velocities zeroed every 100 steps), before friction could
-    // lock it in around the pipe; then friction on
-    sim.soil.walls[0].point_m.z() += 100.0;
-    for (int round = 0; round < 20; ++round) {
-      sim.soil.particles.velocity_mps.setZero();
-      sim.soil.particles.spin_radps.setZero();
-      for (int k = 0; k < 100; ++k) sim.step();
+    // the growth jams the frictionless grains before the porosity is reached, storing hundreds of
+    // kPa (measured on the pipe: 320 kPa at 0.42); lifting the lid on that throws the top layers
+    // out of the box. So the radii are shrunk in small steps, the lid still on, until the mean
+    // pressure on the pipe is below half the geostatic stress at the springline, then the lid lifted
+    auto pipe_pressure = [&] {
+      double f = 0;
+      for (const auto& c : sim.pipe_contacts().contacts())
+        if (c.touching) f += c.normal_force_n;
+      return f / (pi * pipe_d * o.length_m);
+    };
+    const double geostatic = grain_density * (1.0 - o.porosity) * 9.81 * (hi.z() - o.bedding_m);
+    int shrinks = 0;
+    const double stored = pipe_pressure();
+    while (pipe_pressure() > 0.5 * geostatic && shrinks < 100) {
+      sim.soil.particles.scale_radii(0.999);
+      sim.soil.time_step.time_step_s = 0.0;  // estimated again for the lighter grains
+      sim.soil.particles_changed();
+      for (int round = 0; round < 3; ++round) {
+        sim.soil.particles.velocity_mps.setZero();
+        sim.soil.particles.spin_radps.setZero();
+        for (int k = 0; k < 50; ++k) sim.step();
+      }
+      ++shrinks;
     }
+    std::printf("  pressure on the pipe %.0f kPa after the growth, %.1f kPa after %d shrinks of 0.1 %% (box porosity %.3f)\n", 1e-3 * stored,
+                1e-3 * pipe_pressure(), shrinks, dem::porosity(sim.soil.particles, lo, hi));
+    sim.soil.walls[0].point_m.z() += 100.0;
     sim.soil.law.friction_angle_deg = phi_micro;
     sim.soil.law.prepare();
   }
-  double shown = -1;
-  auto progress = [&](const dem::SettleReport& s) {
-    if (s.time_s < shown + 0.05) return;
-    shown = s.time_s;
-    std::printf("\r  settling: t %.2f s, kinetic %.2e, unbalanced %.3f   ", s.time_s, s.kinetic_energy_ratio, s.unbalanced_force_ratio);
-    std::fflush(stdout);
-  };
+  auto progress = examples::settle_progress(0.05);
   // the unbalanced force is over the weight: deep in a packing the contact forces are tens of weights
   const auto r = dem::settle(sim.soil, {.max_time_s = expansion ? 1.0 : 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
                              [&] { sim.step(); }, progress);
@@ -177,13 +194,11 @@ int main(int argc, char** argv) {
   Options o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    for (int k = 1; k < argc; ++k) {
-      const std::string key = argv[k];
-      auto value = [&] {
-        if (k + 1 >= argc) throw input_error(key, "missing", "a value");
-        return std::string(argv[++k]);
-      };
-      auto number = [&] { return std::stod(value()); };
+    examples::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& key = args.key();
+      auto value = [&] { return args.value(); };
+      auto number = [&] { return args.number(); };
       if (key == "--length") o.length_m = number();
       else if (key == "--width") o.width_m = number();
       else if (key == "--bedding") o.bedding_m = number();
@@ -193,26 +208,22 @@ int main(int argc, char** argv) {
       else if (key == "--d-max") o.d_max_m = number();
       else if (key == "--interface-friction") o.interface_friction_deg = number();
       else if (key == "--porosity") o.porosity = number();
+      else if (key == "--wall-friction") o.wall_friction_deg = number();
       else if (key == "--preparation") o.preparation = value();
       else if (key == "--packing") o.packing = value();
       else if (key == "--out") o.out = value();
-      else if (key == "--threads") {
-        const int t = std::stoi(value());
-#if defined(_OPENMP)
-        omp_set_num_threads(t);
-#endif
-        (void)t;
-      } else if (key == "--check") o.check = true;
+      else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
       } else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
-                                         "--porosity, --preparation, --packing, --out, --threads, --check, --full");
+                                         "--porosity, --wall-friction, --preparation, --packing, --out, --threads, --check, --full");
     }
     check::positive("--pull", o.pull_m);
     check::in_range("--porosity", o.porosity, 0.3, 0.6, "[0.3, 0.6]");
     if (o.preparation != "expansion" && o.preparation != "deposition") throw input_error("--preparation", o.preparation, "expansion or deposition");
     check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");
+    check::in_range("--wall-friction", o.wall_friction_deg, 0.0, 60.0, "[0, 60] deg");
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     if (!(o.bedding_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--bedding", o.bedding_m, "> D/2 + 2 d_max (the springline above the floor)");
     if (!(o.cover_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--cover", o.cover_m, "> D/2 + 2 d_max");
@@ -224,7 +235,7 @@ int main(int argc, char** argv) {
                 1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, eta_r, damping, o.interface_friction_deg);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    Soil soil = make_soil(o);
+    Soil soil = make_soil(o, o.wall_friction_deg);
     soil.particles = packing.particles;
     const double start_s = 0.05;  // settle with the pipe's friction on before the pull
     Sim sim(soil);
@@ -243,7 +254,7 @@ int main(int argc, char** argv) {
     std::printf("soil: %zu grains, unit weight %.0f N/m^3 (paper: 16,000), H %.3f m to the springline (H/D %.2f), dt %.3g s, pipe every %d steps\n",
                 p.size(), gamma, depth, depth / pipe_d, sim.soil.dt_s(), sim.beam_every());
 
-    io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts"});
+    io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts", "soil_mean_axial_velocity_mps"});
     io::VtkSeries vtk(o.out, "axial_pullout");
     io::PipeVtkSeries pipe_vtk(o.out, "pipe");
     double peak = 0, peak_at = 0, next_frame = 0;
@@ -257,7 +268,9 @@ int main(int argc, char** argv) {
     };
     auto observe = [&](const Sim& s) {
       const double f = axial_force(s), fa = f / norm, u = s.ground_amount_m();
-      series.add({s.time_s(), u, f, fa, static_cast<double>(s.pipe_contacts().touching())});
+      // the soil's mean axial velocity: near the pull speed, the slice rides with the pipe
+      const double v_soil = s.soil.particles.velocity_mps.row(0).mean();
+      series.add({s.time_s(), u, f, fa, static_cast<double>(s.pipe_contacts().touching()), v_soil});
       curve.push_back({u, fa});
       if (s.time_s() < start_s) at_rest = radial_pressure(s, o);
       if (u > 0 && fa > peak) {
@@ -288,8 +301,10 @@ int main(int argc, char** argv) {
     }
     pressure.write();
     // back-calculated K: F_A = gamma H pi D L (1 + K)/2 tan(delta) with the pipe's friction delta
-    const double tan_d = std::tan(o.interface_friction_deg * pi / 180.0);
-    const double k_peak = 2.0 * peak / tan_d - 1.0, k_mean = mean_peak / (gamma * depth);
+    // (paper 004 eq. 1 with delta 36 deg, as the paper does); from the mean normal stress sigma:
+    // sigma = gamma H (1 + K)/2 (the paper: 23 kPa at gamma H 17.9 kPa gives K 1.6)
+    const double tan_d = std::tan(asce_delta * pi / 180.0);
+    const double k_peak = 2.0 * peak / tan_d - 1.0, k_mean = 2.0 * mean_peak / (gamma * depth) - 1.0;
     auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
     std::printf("\n%-34s %10s %10s %8s\n", "", "pipedem", "paper", "diff %");
     std::printf("%-34s %10.3f %10.3f %8.1f\n", "peak F'_A", peak, 1.0, rel(peak, 1.0));

@@ -75,9 +75,13 @@ SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step, Progress&
     if (r.converged || r.time_s >= c.max_time_s) return r;
   }
 }
+template <class SoilT, class Step>
+SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step) {
+  return settle(soil, c, std::forward<Step>(step), [](const SettleReport&) {});
+}
 template <class SoilT>
 SettleReport settle(SoilT& soil, const SettleCriteria& c) {
-  return settle(soil, c, [&] { soil.step(); }, [](const SettleReport&) {});
+  return settle(soil, c, [&] { soil.step(); });
 }
 
 /// \brief How radius expansion proceeds.
