@@ -30,3 +30,10 @@ set_target_properties(axial_pullout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 # the direction at a tiny size: the dense soil's peak F'_A at least 10 % above the ASCE (1984) value
 add_test(NAME example_axial_pullout COMMAND axial_pullout --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01
          --d-min 0.04 --d-max 0.06 --check --out ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/test_out)
+
+add_executable(strike_slip strike_slip/main.cpp)
+target_link_libraries(strike_slip PRIVATE pipedem::pipedem pipedem_warnings)
+set_target_properties(strike_slip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/strike_slip)
+# the direction at a tiny size: tension at least 10 % above compression, the largest force growing with slip
+add_test(NAME example_strike_slip COMMAND strike_slip --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02 --check
+         --out ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/test_out)

@@ -1,0 +1,299 @@
+// Paper 001's scene, scaled: a pipe (5 cm, 16 beam elements, Newmark) buried in DEM grains (linear
+// springs and dashpots, Coulomb friction, Iwashita-Oda rolling resistance) across a strike-slip
+// fault normal to it at mid-length. The soil is periodic along the strike (y); the basement and the
+// end walls of each half move along y at 5 cm/s in opposite directions, and the pipe's ends with
+// them.
+//
+//   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
+//               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE]
+//               [--out out/strike_slip] [--threads N] [--check] [--full]
+//
+// --full is the paper's 80 x 30 cm box, 29.5 cm of 1 cm grains (the particle count follows from the
+// porosity: about 80,000; the paper's 115,000 do not fit, REFERENCES.md). Key numbers: peak tensile
+// over peak compressive strain (paper: about 1.22), the slope of the largest pipe-particle force
+// against slip and how linear it is (paper: linear). --check exits non-zero unless the peak tension
+// exceeds the peak compression by at least 10 % and the largest force at the full slip is at least
+// 10 % above the one at half of it.
+#include <cstdio>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <pipedem/pipedem.hpp>
+
+#include "../common/cli.hpp"
+
+
+namespace {
+using namespace pipedem;
+using Law = contact::LinearSpringDashpot;
+using Rolling = contact::IwashitaOdaRolling;
+using Soil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>>;
+using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
+using Sim = Simulator<Soil, Pipe, ground::StrikeSlip>;
+// deposition only: the same springs without dashpots, local damping instead (the state at rest
+// matters, not how it got there)
+using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells, none, walls::Periodic<1>>;
+
+struct Options {
+  double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
+  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1;
+  std::string packing, out = "out/strike_slip";
+  bool check = false;
+};
+
+// paper 001, table 1
+constexpr double grain_density = 2500.0, slip_rate = 0.05, pipe_d = 0.05;
+// not given in the paper: wall 5 mm, density 1400 kg/m^3 (a polymer pipe; REFERENCES.md: the
+// printed modulus 1e4 Pa cannot be the pipe's, 1e7 Pa by default)
+constexpr double pipe_t = 0.005, pipe_density = 1400.0;
+constexpr int elements = 16;
+
+Law paper_law() {
+  Law law;
+  law.normal_stiffness_npm = 1.0e2;
+  law.tangential_stiffness_npm = 3.0e1;
+  law.normal_damping_nspm = 0.30;
+  law.tangential_damping_nspm = 0.17;
+  law.friction_coefficient = 0.5;
+  law.no_tension = true;  // "the effects of tension are not considered"
+  return law;
+}
+// k_r 30 N m/rad as printed (it sets the time step, REFERENCES.md); alpha is not given (an option);
+// B in M_max = alpha B F_n is taken as the mean radius of the pair (the paper says "contact area",
+// which cannot be: REFERENCES.md)
+Rolling paper_rolling(const Options& o) { return {.rolling_stiffness_nm_per_rad = 30.0, .coefficient = o.rolling_alpha}; }
+
+template <class S>
+S make_soil(const Options& o) {
+  S soil;
+  soil.law = paper_law();
+  soil.rolling = paper_rolling(o);
+  soil.periodic = {-0.5 * o.width_m, 0.5 * o.width_m};
+  soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
+  return soil;
+}
+
+double pipe_z(const Options& o) { return 0.5 * o.height_m; }
+constexpr unsigned ends_and_floor = (1u << walls::x_low) | (1u << walls::x_high) | (1u << walls::z_low);
+
+/// Random cloud, sedimentation under gravity (the contact springs and friction, local damping
+/// instead of the dashpots, no rolling resistance: the state at rest matters, not its history), the grains above the ground's height and inside the
+/// pipe's volume removed; saved to out/packing.txt.
+dem::Packing build_packing(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto soil = make_soil<DepositionSoil>(o);
+  soil.law.normal_damping_nspm = soil.law.tangential_damping_nspm = 0.0;
+  // nor the rolling spring, which would set a step about 100x below the springs' own
+  soil.rolling.rolling_stiffness_nm_per_rad = 0.0;
+  soil.integrator.coefficient = 0.7;
+  const Vec3 lo(0, -0.5 * o.width_m, 0), hi(o.length_m, 0.5 * o.width_m, o.height_m);
+  // the soft springs (kn 100 N/m) settle the grains to a solid fraction of about 0.82 (measured)
+  const double cloud_fraction = 0.35, settled_fraction = 0.85;
+  const Vec3 cloud_hi(hi.x(), hi.y(), o.height_m * settled_fraction / cloud_fraction);
+  soil.walls = walls::box(lo, cloud_hi, ends_and_floor);
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = 7};
+  const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::monodisperse(o.grain_d_m), cloud);
+  std::printf("packing: %zu grains of %.0f mm in a cloud of %.2f x %.2f x %.2f m (periodic along y)\n", c.placed, 1e3 * o.grain_d_m,
+              o.length_m, o.width_m, cloud_hi.z());
+  auto report = examples::settle_progress(0.05);
+  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
+                             [&] { soil.step(); }, report);
+  std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
+  const double coordination = dem::coordination_number(soil);
+  auto& p = soil.particles;
+  p.erase_if([&](index_t i) { return p.position_m(2, i) > o.height_m; });
+  dem::remove_inside(p, {Vec3(0, 0, pipe_z(o)), Vec3(1, 0, pipe_z(o)), 0.5 * pipe_d});
+  const double n = dem::porosity(p, Vec3(lo.x() + 0.05, lo.y(), 0.01), Vec3(hi.x() - 0.05, hi.y(), pipe_z(o) - 0.5 * pipe_d - 0.01));
+  p.velocity_mps.setZero();
+  p.spin_radps.setZero();
+  std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f, %.0f s\n", p.size(), n, coordination,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
+  return {p, lo, hi};
+}
+
+/// The extreme fibre strains along the pipe (crown, invert and both springlines), over all of it
+/// or within `half_span_m` of the fault.
+struct StrainPeaks {
+  double tension = 0, tension_x = 0, compression = 0, compression_x = 0;
+};
+StrainPeaks strain_peaks(const Pipe& pipe, double fault_x_m, double half_span_m) {
+  StrainPeaks s;
+  for (const auto& q : beam::pipe_profile(pipe)) {
+    if (std::abs(q.x_m - fault_x_m) > half_span_m) continue;
+    for (double e : {q.crown_strain, q.invert_strain, q.springline_plus_y_strain, q.springline_minus_y_strain}) {
+      if (e > s.tension) s.tension = e, s.tension_x = q.x_m;
+      if (e < s.compression) s.compression = e, s.compression_x = q.x_m;
+    }
+  }
+  return s;
+}
+/// The largest particle force on one pipe node [N] (paper 001 fig. 6).
+double max_node_force(const Sim& s) {
+  const auto& f = s.pipe_loads();
+  double m = 0;
+  for (Eigen::Index k = 0; k < f.size() / 6; ++k) m = std::max(m, f.segment<3>(6 * k).norm());
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    examples::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& key = args.key();
+      auto value = [&] { return args.value(); };
+      auto number = [&] { return args.number(); };
+      if (key == "--length") o.length_m = number();
+      else if (key == "--width") o.width_m = number();
+      else if (key == "--height") o.height_m = number();
+      else if (key == "--grain-d") o.grain_d_m = number();
+      else if (key == "--slip") o.slip_m = number();
+      else if (key == "--pipe-modulus") o.pipe_modulus_pa = number();
+      else if (key == "--rolling-alpha") o.rolling_alpha = number();
+      else if (key == "--packing") o.packing = value();
+      else if (key == "--out") o.out = value();
+      else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
+      else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
+      else
+        throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --out, "
+                                         "--threads, --check, --full");
+    }
+    check::positive("--slip", o.slip_m);
+    check::positive("--pipe-modulus", o.pipe_modulus_pa);
+    check::non_negative("--rolling-alpha", o.rolling_alpha);
+    check::in_range("--grain-d", o.grain_d_m, 0.002, 0.05, "[0.002, 0.05] m");
+    if (!(o.height_m > pipe_d + 4 * o.grain_d_m)) throw input_error("--height", o.height_m, "> D + 4 grain diameters (the pipe buried)");
+    if (!(o.width_m > pipe_d + 2 * o.slip_m + 4 * o.grain_d_m)) throw input_error("--width", o.width_m, "> D + 2 slip + 4 grain diameters");
+    std::filesystem::create_directories(o.out);
+    std::printf("strike_slip (paper 001): box %.2f x %.2f m (periodic along y), ground %.3f m of %.0f mm grains of %.0f kg/m^3, kn 100 N/m, "
+                "kt 30 N/m, cn 0.30, ct 0.17 N s/m, mu 0.5, k_r 30 N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d elements "
+                "at z = %.3f m; slip %.0f mm at %.0f mm/s\n",
+                o.length_m, o.width_m, o.height_m, 1e3 * o.grain_d_m, grain_density, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
+                elements, pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
+    const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
+
+    Soil soil = make_soil<Soil>(o);
+    soil.particles = packing.particles;
+    const double settle_s = 0.05, x_f = 0.5 * o.length_m;
+    // the offset is of the +x block relative to the -x one; each moves half of it (paper: both halves at 5 cm/s)
+    const ground::StrikeSlip fault{x_f, 90.0, ground::Ramp{2 * slip_rate, o.slip_m, settle_s}, ground::MovingBlock::both};
+    Sim sim(soil);
+    sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.1), ends_and_floor);
+    const beam::LinearElastic material{o.pipe_modulus_pa, 0.3, pipe_density};
+    auto model = beam::Model::straight(Vec3(0, 0, pipe_z(o)), Vec3(o.length_m, 0, pipe_z(o)), elements,
+                                       beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), material);
+    // the ends move with their blocks (paper: "displacements along the strike direction are
+    // constrained at the two extreme nodes"); stiffness-proportional damping 2e-4 s (the paper
+    // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
+    sim.set_pipe({model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}});
+    sim.prepare();
+    const auto n = sim.soil.particles.size();
+    std::printf("%zu grains, dt %.3g s (%.2f of the limit; the rolling spring sets it), pipe every %d steps\n", n, sim.soil.dt_s(),
+                sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
+
+    io::CsvTable series(o.out + "/strike_slip.csv", {"time_s", "slip_m", "max_tensile_strain", "max_compressive_strain", "max_node_force_n",
+                                                     "pipe_contacts"});
+    io::VtkSeries vtk(o.out, "strike_slip");
+    io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+    // force-displacement of the nodes beside the fault (paper 001 fig. 8)
+    coupling::NodeHistory nodes(o.out + "/node_force_displacement.csv", {elements / 2 - 2, elements / 2 - 1, elements / 2 + 1, elements / 2 + 2});
+    StrainPeaks peak, at_end, middle;  // over the run; at the full slip; at the full slip within L/4 of the fault
+    std::vector<std::array<double, 2>> force_curve;  // slip, largest node force
+    int profile = 1;
+    double next_frame = 0;
+    auto observe = [&](const Sim& s) {
+      const auto p = strain_peaks(s.pipe(), x_f, o.length_m);
+      at_end = p;
+      middle = strain_peaks(s.pipe(), x_f, 0.25 * o.length_m);
+      if (p.tension > peak.tension) peak.tension = p.tension, peak.tension_x = p.tension_x;
+      if (p.compression < peak.compression) peak.compression = p.compression, peak.compression_x = p.compression_x;
+      const double f = max_node_force(s), slip = s.ground_amount_m();
+      series.add({s.time_s(), slip, p.tension, p.compression, f, static_cast<double>(s.pipe_contacts().touching())});
+      nodes.add(s);
+      if (slip > 0) force_curve.push_back({slip, f});
+      // the particle force per node at a quarter, half, three quarters and all of the slip (fig. 5)
+      if (profile <= 4 && slip >= 0.25 * profile * o.slip_m - 1e-9) {
+        coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
+        ++profile;
+      }
+      if (s.time_s() >= next_frame) {
+        vtk.write(s.soil.particles, s.time_s());
+        pipe_vtk.write(s.pipe(), s.time_s());
+        series.write();
+        nodes.write();
+        next_frame += 0.05;
+      }
+    };
+    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+    sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+    observe(sim);
+    series.write();
+    nodes.write();
+    beam::write_pipe_profile(o.out + "/profile.csv", sim.pipe());
+
+    // the largest force against slip: least-squares line and its coefficient of determination,
+    // past the first quarter of the slip (the start, where the end walls set off at full speed
+    // against soil at rest, kinks the end elements: measured)
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, f_half = 0, m = 0;
+    for (const auto& [x, y] : force_curve) {
+      if (x <= 0.5 * o.slip_m) f_half = y;
+      if (x < 0.25 * o.slip_m) continue;
+      sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y, m += 1;
+    }
+    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx), intercept = (sy - slope * sx) / m;
+    const double r2 = std::pow(m * sxy - sx * sy, 2) / ((m * sxx - sx * sx) * (m * syy - sy * sy));
+    const double ratio = at_end.tension / -at_end.compression;
+    auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
+    std::printf("\n%-50s %12s %10s %8s\n", "", "pipedem", "paper", "diff %");
+    std::printf("%-50s %12.3e (x %.2f m)\n", "peak tensile strain at the full slip", at_end.tension, at_end.tension_x);
+    std::printf("%-50s %12.3e (x %.2f m)\n", "peak compressive strain at the full slip", at_end.compression, at_end.compression_x);
+    std::printf("%-50s %12.3f %10.2f %8.1f\n", "tension over compression (the key number)", ratio, 1.22, rel(ratio, 1.22));
+    std::printf("%-50s %12.3f %10.2f %8.1f\n", "  the same within L/4 of the fault", middle.tension / -middle.compression, 1.22,
+                rel(middle.tension / -middle.compression, 1.22));
+    std::printf("%-50s %12.3f %10.2f %8.1f\n", "  the same, peaks over the whole run", peak.tension / -peak.compression, 1.22,
+                rel(peak.tension / -peak.compression, 1.22));
+    std::printf("%-50s %12.3e / %.3e (x %.2f / %.2f m)\n", "  peaks over the run, tension / compression", peak.tension, peak.compression,
+                peak.tension_x, peak.compression_x);
+    std::printf("%-50s %12.2f %10s\n", "largest node force against slip, N/m", slope, "");
+    std::printf("%-50s %12.3f %10s\n", "  intercept, N", intercept, "");
+    std::printf("%-50s %12.3f %10s\n", "  R^2 of the line past 1/4 of the slip", r2, "linear");
+    std::printf("(band at the reference resolution: tension over compression in [1.0, 1.5])\n");
+    std::printf("%zu grains, %zu steps, %zu pair-list rebuilds\n", n, sim.soil.step_count(), sim.soil.rebuild_count());
+    const std::string plot =
+        "set terminal pngcairo size 1300,900\nset output 'strike_slip.png'\nset datafile separator ','\nset multiplot layout 2,2 title "
+        "'paper 001 (strike-slip, scaled)'\nset grid\n"
+        "set title 'fig. 5: particle force per node'\nset xlabel 'x [m]'\nset ylabel 'F_y [N]'\n"
+        "plot for [p in '25 50 75 100'] 'pipe_loads_'.p.'.csv' using 3:5 with linespoints title p.' % of the slip'\n"
+        "set title 'fig. 7: peak strains'\nset xlabel 'slip [mm]'\nset ylabel 'strain'\n"
+        "plot 'strike_slip.csv' using ($2*1000):3 with lines lw 2 title 'tension', '' using ($2*1000):(-$4) with lines lw 2 title '-compression'\n"
+        "set title 'fig. 8: force-displacement beside the fault'\nset xlabel 'u_y [mm]'\nset ylabel 'F_y [N]'\n"
+        "plot for [k in '" + std::to_string(elements / 2 - 2) + " " + std::to_string(elements / 2 - 1) + " " + std::to_string(elements / 2 + 1) +
+        " " + std::to_string(elements / 2 + 2) +
+        "'] 'node_force_displacement.csv' using ($3==k+0 ? $5*1000 : 1/0):8 with points pt 7 ps 0.3 title 'node '.k\n"
+        "set title 'fig. 9: largest node force against slip'\nset xlabel 'slip [mm]'\nset ylabel 'F [N]'\n"
+        "plot 'strike_slip.csv' using ($2*1000):5 with lines lw 2 title 'pipedem', " + std::to_string(intercept) + " + " +
+        std::to_string(slope / 1000) + " * x with lines dt 2 title 'line'\nunset multiplot\n";
+    if (!io::run_gnuplot(o.out + "/strike_slip.plt", plot)) std::printf("(gnuplot missing: strike_slip.plt left for later)\n");
+    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (o.check) {
+      const double f_end = force_curve.empty() ? 0 : force_curve.back()[1];
+      if (!(ratio > 1.1 && f_end > 1.1 * f_half)) {  // tension at least 10 % above compression; the force grows
+        std::fprintf(stderr, "check failed: tension over compression %.3f (needs > 1.1), largest force %.3g N at the slip against %.3g N at half\n",
+                     ratio, f_end, f_half);
+        return 2;
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
