@@ -37,3 +37,10 @@ set_target_properties(strike_slip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CU
 # the direction at a tiny size: tension at least 10 % above compression, the largest force growing with slip
 add_test(NAME example_strike_slip COMMAND strike_slip --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/test_out)
+
+add_executable(geohazards geohazards/main.cpp)
+target_link_libraries(geohazards PRIVATE pipedem::pipedem pipedem_warnings)
+set_target_properties(geohazards PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/geohazards)
+# the direction at a tiny size: crown tension near the fault on the rising side at least 10 % above the compression
+add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --d-max 0.024 --check
+         --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_out)

@@ -1,0 +1,248 @@
+// Paper 003's fault test in DEM, scaled: a UPVC pipe (DN50) buried 0.3 m deep in cohesive grains
+// standing for the silty sand, in the 1.5 m sandbox; the right 500 mm of the box (x > 1.0 m) rises
+// by 100 mm (the paper's "reverse fault" is this vertical uplift, REFERENCES.md). The pipe's ends
+// are held in translation to their box segments. Key numbers: the crown strain peaks beside the
+// measured ones (+1.12 % at S8, 0.05 m right of the fault; -0.39 % at S6, 0.25 m left of it).
+//
+//   geohazards [--width 0.15] [--d-min 0.012] [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
+//              [--bond-strength 10000] [--packing FILE] [--out out/geohazards] [--threads N]
+//              [--check] [--full]
+//
+// --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm (about 400,000).
+// Settlement and the landslide are on springs only so far (examples/soil_springs). --check exits
+// non-zero unless the crown's peak tension, within 0.25 m of the fault on the rising side, exceeds
+// the peak compression by at least 10 % (paper 003: 1.12 % against 0.39 %).
+#include <cstdio>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <pipedem/pipedem.hpp>
+
+#include "../common/cli.hpp"
+
+namespace {
+using namespace pipedem;
+using Law = contact::CundallStrack;
+using Rolling = contact::YadeRolling;
+using Soil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells, contact::CohesiveBond>;
+using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
+using Sim = Simulator<Soil, Pipe, ground::VerticalDislocation>;
+
+struct Options {
+  double width_m = 0.15, d_min_m = 0.012, d_max_m = 0.018, uplift_m = 0.1, speed_mps = 0.5, bond_strength_pa = 1.0e4;
+  std::string packing, out = "out/geohazards";
+  bool check = false;
+};
+
+// paper 003's sandbox and silty sand (phi 34.6 deg, c 1210 Pa, bulk density 1631 kg/m^3); its
+// table 1 (the pipe) is empty in our text: DN50 UPVC, D 50 mm, wall 2.4 mm, E 3.0 GPa, 1400 kg/m^3
+// (REFERENCES.md)
+constexpr double box_length = 1.5, soil_height = 0.5, pipe_z = 0.2, fault_x = 1.0, bulk_density = 1631.0;
+constexpr double pipe_d = 0.050, pipe_t = 0.0024, pipe_e = 3.0e9, pipe_density = 1400.0;
+// not from the paper (it modelled the soil by SPH and springs, not DEM): Cundall-Strack E 50 MPa,
+// K_T/K_N 0.7, phi_micro 35 deg with Yade's rolling resistance (beta_r 0.15, eta_r 1.0) as paper
+// 004's dense sand; pipe-grain friction tan(0.6 phi) (ALA's coating factor for a smooth pipe)
+constexpr double grain_e = 5.0e7, stiffness_ratio = 0.7, phi_micro = 35.0, phi_soil = 34.6;
+constexpr double gauge_spacing = 0.15;  // crown gauges S1 ... S11 every 0.15 m from the left end
+
+Soil make_soil(const Options& o) {
+  Soil soil;
+  soil.law = {grain_e, stiffness_ratio, phi_micro};
+  Law smooth = soil.law;
+  smooth.friction_angle_deg = 0.0;  // acrylic walls
+  soil.wall_law = smooth;
+  soil.rolling = {.stiffness_coefficient = 0.15, .moment_coefficient = 1.0};
+  // normal and shear bond strength over min(r)^2; not calibrated to c = 1210 Pa (no DEM test of the
+  // silty sand yet): an option
+  soil.cohesion = {.normal_strength_pa = o.bond_strength_pa, .shear_strength_pa = o.bond_strength_pa};
+  soil.integrator.coefficient = 0.2;
+  soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
+  return soil;
+}
+
+/// Random cloud, deposition under gravity (local damping 0.7, no bonds yet, the grains 25x softer
+/// so that the step is 5x longer; the overlaps at rest reach about 2 % of a radius at the floor),
+/// the grains above the soil's height and inside the pipe's volume removed; saved to
+/// out/packing.txt.
+dem::Packing build_packing(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Soil soil = make_soil(o);
+  soil.integrator.coefficient = 0.7;
+  soil.law.young_modulus_pa /= 25.0;
+  soil.wall_law->young_modulus_pa /= 25.0;
+  const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, soil_height);
+  const double cloud_fraction = 0.33, settled_fraction = 0.6;
+  const Vec3 cloud_hi(hi.x(), hi.y(), soil_height * settled_fraction / cloud_fraction);
+  soil.walls = walls::box(lo, cloud_hi, 0b011111);
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = 3};
+  const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
+  std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
+              box_length, o.width_m, cloud_hi.z());
+  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
+                             [&] { soil.step(); }, examples::settle_progress(0.05));
+  std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
+  auto& p = soil.particles;
+  p.erase_if([&](index_t i) { return p.position_m(2, i) > soil_height; });
+  dem::remove_inside(p, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_d});
+  // the grains' density chosen so that the bulk density is the silty sand's (REFERENCES.md:
+  // 1631 / (1 - porosity)), from the porosity below the pipe
+  const double n = dem::porosity(p, Vec3(0.05, lo.y(), 0.01), Vec3(box_length - 0.05, hi.y(), pipe_z - 0.5 * pipe_d - 0.01));
+  const double scale = bulk_density / (1.0 - n) / 2650.0;
+  p.mass_kg *= scale;
+  p.inertia_kgm2 *= scale;
+  p.velocity_mps.setZero();
+  p.spin_radps.setZero();
+  std::printf("  ground: %zu grains, porosity %.3f below the pipe, grain density %.0f kg/m^3 for a bulk density of %.0f, %.0f s\n", p.size(), n,
+              2650.0 * scale, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
+  return {p, lo, hi};
+}
+
+struct CrownPeaks {
+  double tension = 0, tension_x = 0, compression = 0, compression_x = 0;
+};
+CrownPeaks crown_peaks(const Pipe& pipe) {
+  CrownPeaks c;
+  for (const auto& q : beam::pipe_profile(pipe)) {
+    if (q.crown_strain > c.tension) c.tension = q.crown_strain, c.tension_x = q.x_m;
+    if (q.crown_strain < c.compression) c.compression = q.crown_strain, c.compression_x = q.x_m;
+  }
+  return c;
+}
+/// The crown strain nearest to x along the pipe.
+double crown_at(const Pipe& pipe, double x) {
+  double best = 1e300, e = 0;
+  for (const auto& q : beam::pipe_profile(pipe))
+    if (std::abs(q.x_m - x) < best) best = std::abs(q.x_m - x), e = q.crown_strain;
+  return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    examples::Arguments args(argc, argv);
+    while (args.next()) {
+      const std::string& key = args.key();
+      if (key == "--width") o.width_m = args.number();
+      else if (key == "--d-min") o.d_min_m = args.number();
+      else if (key == "--d-max") o.d_max_m = args.number();
+      else if (key == "--uplift") o.uplift_m = args.number();
+      else if (key == "--speed") o.speed_mps = args.number();
+      else if (key == "--bond-strength") o.bond_strength_pa = args.number();
+      else if (key == "--packing") o.packing = args.value();
+      else if (key == "--out") o.out = args.value();
+      else if (key == "--threads") args.threads();
+      else if (key == "--check") o.check = true;
+      else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
+      else
+        throw input_error("option", key, "--width, --d-min, --d-max, --uplift, --speed, --bond-strength, --packing, --out, --threads, --check, --full");
+    }
+    check::positive("--uplift", o.uplift_m);
+    check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
+    check::non_negative("--bond-strength", o.bond_strength_pa);
+    if (!(o.d_max_m >= o.d_min_m && o.d_min_m > 0.002)) throw input_error("--d-min, --d-max", o.d_min_m, "0.002 < d_min <= d_max");
+    if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
+    std::filesystem::create_directories(o.out);
+    std::printf("geohazards (paper 003, uplift): sandbox %.2f x %.2f m, %.2f m of grains %.0f-%.0f mm (Cundall-Strack E %.0f MPa, phi %.0f deg, "
+                "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); the right block (x > %.2f m) "
+                "rises %.0f mm at %.2f m/s\n",
+                box_length, o.width_m, soil_height, 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
+                pipe_t, pipe_e / 1e9, pipe_z, soil_height - pipe_z, fault_x, 1e3 * o.uplift_m, o.speed_mps);
+    const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
+
+    Soil soil = make_soil(o);
+    soil.particles = packing.particles;
+    const double settle_s = 0.1;  // the pipe's contacts settle, then the bonds form
+    const ground::VerticalDislocation fault{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}};
+    Sim sim(soil);
+    sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + o.uplift_m + 0.05));
+    const beam::LinearElastic upvc{pipe_e, 0.38, pipe_density};
+    auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(box_length, 0, pipe_z), 30,
+                                       beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), upvc);
+    Law surface{grain_e, stiffness_ratio, std::atan(std::tan(0.6 * phi_soil * pi / 180.0)) * 180.0 / pi};
+    sim.set_pipe({model, upvc, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::pinned, PipeEnd::pinned}, surface, {}});
+    sim.prepare();
+    std::printf("%zu grains, dt %.3g s, pipe every %d steps\n", sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every());
+
+    io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "uplift_m", "crown_tension", "crown_compression", "strain_s6", "strain_s8",
+                                                    "pipe_contacts"});
+    io::VtkSeries vtk(o.out, "geohazards");
+    io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+    bool bonded = false;
+    int profile = 1;
+    const double fractions[3] = {0.25, 0.5, 1.0};
+    double next_frame = 0;
+    auto observe = [&](const Sim& s) {
+      if (!bonded && s.time_s() >= 0.5 * settle_s) {
+        sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
+        bonded = true;
+      }
+      const auto c = crown_peaks(s.pipe());
+      const double up = s.ground_amount_m();
+      series.add({s.time_s(), up, c.tension, c.compression, crown_at(s.pipe(), 5 * gauge_spacing), crown_at(s.pipe(), 7 * gauge_spacing),
+                  static_cast<double>(s.pipe_contacts().touching())});
+      // the pipe at a quarter, half and all of the uplift
+      if (profile <= 3 && up >= fractions[profile - 1] * o.uplift_m - 1e-9) {
+        beam::write_pipe_profile(o.out + "/profile_" + std::to_string(25 * (1 << (profile - 1))) + "pct.csv", s.pipe());
+        ++profile;
+      }
+      if (s.time_s() >= next_frame) {
+        vtk.write(s.soil.particles, s.time_s());
+        pipe_vtk.write(s.pipe(), s.time_s());
+        series.write();
+        next_frame += 0.05;
+      }
+    };
+    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+    sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+    observe(sim);
+    series.write();
+    beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
+
+    const auto c = crown_peaks(sim.pipe());
+    auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
+    std::printf("\n%-40s %12s %10s %8s\n", "at the full uplift", "pipedem", "paper", "diff %");
+    std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, 1.12, rel(100 * c.tension, 1.12));
+    std::printf("%-40s %12.2f %10.2f\n", "  at x, m", c.tension_x, 1.05);
+    std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, -0.39, rel(100 * c.compression, -0.39));
+    std::printf("%-40s %12.2f %10.2f\n", "  at x, m", c.compression_x, 0.75);
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * crown_at(sim.pipe(), 0.75), "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * crown_at(sim.pipe(), 1.05), "");
+    std::printf("(band at the reference resolution: peak tension within 30 %% of 1.12 %%)\n");
+    io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});  // paper 003: S6 and S8 at 100 mm
+    measured.add({0.75, -0.39});
+    measured.add({1.05, 1.12});
+    measured.write();
+    const std::string up_mm = std::to_string(static_cast<int>(std::lround(1e3 * o.uplift_m)));
+    const std::string plot =
+        "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
+        "set title 'paper 003 fig. 7: crown strain along the pipe, uplift of the right block by " + up_mm + " mm (DEM, scaled)'\n"
+        "set xlabel 'x [m] (fault at 1.0 m; the right block rises)'\nset ylabel 'crown strain [%]'\nset grid\n"
+        "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n"
+        "plot 'profile_25pct.csv' using 3:($10*100) with lines lw 2 title '25 % of the uplift', "
+        "'profile_50pct.csv' using 3:($10*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($10*100) with lines lw 2 "
+        "title '100 %', 'measured.csv' using 1:2 with points pt 7 ps 1.5 title 'paper 003, measured at 100 mm (S6, S8)'\n";
+    if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
+    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (o.check) {
+      // the direction: tension on the rising side near the fault, above the compression
+      double t = 0;
+      for (const auto& q : beam::pipe_profile(sim.pipe()))
+        if (q.x_m > fault_x - 0.05 && q.x_m < fault_x + 0.25) t = std::max(t, q.crown_strain);
+      if (!(t > 1.1 * -c.compression)) {
+        std::fprintf(stderr, "check failed: crown tension %.3g near the fault on the rising side, compression %.3g\n", t, c.compression);
+        return 2;
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
