@@ -90,7 +90,9 @@ TEST_CASE("container parts: the floor is cut at the fault's trace and each piece
     if (p.name == "floor (-x block)") foot_extent = p.wall.point_m.x() * 2.0;
   CHECK(foot_extent == doctest::Approx(7.5));
   Settlement s{FourierProfile::paper003_50mm(0.75), 0.5, 1.0, 1.0};
-  const auto sp = s.container(Vec3(0, 0, 0), Vec3(1.5, 0.5, 0.5), 10);
+  const auto sp = s.container(Vec3(0, 0, 0), Vec3(1.5, 0.5, 0.5));
+  CHECK(sp.size() == 4 + 2 + 10);  // four side and end walls, the floor outside the zone, ten strips
+  CHECK(s.container(Vec3(0, 0, 0), Vec3(1.5, 0.5, 0.5), 0b001111).size() == 4);  // the face mask, not a strip count
   double fastest = 0;
   for (const auto& p : sp) fastest = std::max(fastest, -p.velocity_mps.z());
   CHECK(fastest == doctest::Approx(0.049).epsilon(0.01));  // the central strips sink at ~W(0) per second

@@ -33,6 +33,7 @@ struct Settlement {
   std::function<double(double)> profile_m;  ///< W(x) [m], >= 0, finite
   double zone_lo_x_m = 0.0, zone_hi_x_m = 0.0;  ///< where W may be non-zero (for the container and the checks)
   double time_to_full_s = 1.0;  ///< time to reach the full profile [s]
+  int floor_strips = 10;        ///< pieces of the DEM container's floor across the zone
 
   void validate() const {
     if (!profile_m) throw input_error("settlement.profile_m", "empty", "a function W(x) [m]");
@@ -55,11 +56,13 @@ struct Settlement {
   Vec3 pipe_end_displacement_m(const Vec3& end, double t_s) const { return displacement_m(end, t_s); }
   double duration_s() const { return time_to_full_s; }
 
-  /// \brief The box with its floor cut into `strips` pieces across the zone, each sinking at the
-  /// rate of W at its centre (a trapdoor of steps that follows the profile); walls fixed.
-  std::vector<ContainerPart> container(const Vec3& lo, const Vec3& hi, int strips = 10, unsigned mask = 0b011111) const {
+  /// \brief The box with its floor cut into floor_strips pieces across the zone, each sinking at
+  /// the rate of W at its centre (a trapdoor of steps that follows the profile); walls fixed. Same
+  /// signature as every movement's, so that Simulator::set_ground's face mask arrives as the mask.
+  std::vector<ContainerPart> container(const Vec3& lo, const Vec3& hi, unsigned mask = 0b011111) const {
     validate();
-    if (strips < 1) throw input_error("settlement.container strips", strips, ">= 1");
+    const int strips = floor_strips;
+    if (strips < 1) throw input_error("settlement.floor_strips", strips, ">= 1");
     if (!(zone_lo_x_m > lo.x() && zone_hi_x_m < hi.x()))
       throw input_error("settlement zone", zone_lo_x_m, "inside the box's x range");
     std::vector<ContainerPart> out;
