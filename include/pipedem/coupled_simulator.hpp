@@ -131,6 +131,7 @@ class Simulator {
     if constexpr (requires { ground_.offset; }) return ground_.offset.amount_m(time_s());
     else if constexpr (requires { ground_.movement; }) return ground_.movement.amount_m(time_s());
     else if constexpr (requires { ground_.pull; }) return ground_.pull.amount_m(time_s());
+    else if constexpr (requires { ground_.amount_m(0.0); }) return ground_.amount_m(time_s());
     else return 0.0;
   }
   const PipeSlot& pipe() const
@@ -242,7 +243,7 @@ class Simulator {
     if constexpr (requires { ground_.offset; }) return ground_.offset.rate_mps(t) > 0.0;
     else if constexpr (requires { ground_.movement; }) return ground_.movement.rate_mps(t) > 0.0;
     else if constexpr (requires { ground_.pull; }) return ground_.pull.rate_mps(t) > 0.0;
-    else if constexpr (requires { ground_.time_to_full_s; }) return t < ground_.time_to_full_s;
+    else if constexpr (requires { ground_.sinking(t); }) return ground_.sinking(t);
     else return false;
   }
 

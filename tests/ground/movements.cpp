@@ -48,6 +48,16 @@ TEST_CASE("settlement follows paper 003's fits; a landslide moves its zone acros
   CHECK(w50(0.75 + 0.2499) >= 0.0);
   Settlement s{w50, 0.5, 1.0, 2.0};
   CHECK(s.displacement_m(Vec3(0.75, 0, 0), 1.0).z() == doctest::Approx(-0.5 * 0.04925).epsilon(1e-3));
+  // starting late (a DEM soil settles first): still before the start, halfway, done
+  Settlement late = s;
+  late.start_s = 0.3;
+  CHECK(late.displacement_m(Vec3(0.75, 0, 0), 0.29).z() == 0.0);
+  CHECK(late.velocity_mps(Vec3(0.75, 0, 0), 0.29).z() == 0.0);
+  CHECK(late.displacement_m(Vec3(0.75, 0, 0), 1.3).z() == doctest::Approx(-0.5 * 0.04925).epsilon(1e-3));
+  CHECK(late.velocity_mps(Vec3(0.75, 0, 0), 1.3).z() == doctest::Approx(-0.04925 / 2.0).epsilon(1e-3));
+  CHECK(late.amount_m(1.3) == doctest::Approx(0.5 * 0.04925).epsilon(1e-3));  // the deepest point, W(0)
+  CHECK(late.duration_s() == doctest::Approx(2.3));
+  CHECK(late.velocity_mps(Vec3(0.75, 0, 0), 2.3).z() == 0.0);
   Landslide l{0.5, 1.0, {0.05, 0.1}};
   CHECK(l.displacement_m(Vec3(0.75, 0, 0), 4.0).y() == doctest::Approx(0.1));
   CHECK(l.displacement_m(Vec3(0.25, 0, 0), 4.0).norm() == 0.0);

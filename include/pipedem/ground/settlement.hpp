@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// \brief Settlement: the ground sinks by s(t) W(x) with a given profile W(x) >= 0 (positive
-/// downward, so u_z = -s W) and s(t) rising linearly from 0 to 1 over the duration (paper 003: the
+/// downward, so u_z = -s W) and s(t) rising linearly from 0 to 1 over time_to_full_s after start_s (paper 003: the
 /// central 500 mm of the box, with the paper's Fourier fits of the measured base settlement).
 #include <functional>
 
@@ -34,11 +34,13 @@ struct Settlement {
   double zone_lo_x_m = 0.0, zone_hi_x_m = 0.0;  ///< where W may be non-zero (for the container and the checks)
   double time_to_full_s = 1.0;  ///< time to reach the full profile [s]
   int floor_strips = 10;        ///< pieces of the DEM container's floor across the zone
+  double start_s = 0.0;         ///< when the ground starts to sink [s] (a DEM soil settles first)
 
   void validate() const {
     if (!profile_m) throw input_error("settlement.profile_m", "empty", "a function W(x) [m]");
     if (!(zone_hi_x_m > zone_lo_x_m)) throw input_error("settlement.zone_hi_x_m - zone_lo_x_m", zone_hi_x_m - zone_lo_x_m, "> 0");
     check::positive("settlement.time_to_full_s", time_to_full_s);
+    check::non_negative("settlement.start_s", start_s);
     // sample the profile across and beyond its zone
     const double span = zone_hi_x_m - zone_lo_x_m;
     for (int k = -100; k <= 200; ++k) {
@@ -47,14 +49,21 @@ struct Settlement {
       if (w < 0.0) throw input_error("settlement.profile_m(x) at x_m = " + std::to_string(x), w, ">= 0 (positive downward)");
     }
   }
-  double scale(double t_s) const { return std::clamp(t_s / time_to_full_s, 0.0, 1.0); }
+  double scale(double t_s) const { return std::clamp((t_s - start_s) / time_to_full_s, 0.0, 1.0); }
+  bool sinking(double t_s) const { return t_s >= start_s && t_s < start_s + time_to_full_s; }
   Vec3 displacement_m(const Vec3& x, double t_s) const { return {0.0, 0.0, -scale(t_s) * profile_m(x.x())}; }
   Vec3 velocity_mps(const Vec3& x, double t_s) const {
-    const double rate = t_s >= 0.0 && t_s < time_to_full_s ? 1.0 / time_to_full_s : 0.0;
+    const double rate = sinking(t_s) ? 1.0 / time_to_full_s : 0.0;
     return {0.0, 0.0, -rate * profile_m(x.x())};
   }
+  /// The deepest settlement so far [m] (W sampled at 201 points across the zone).
+  double amount_m(double t_s) const {
+    double w = 0.0;
+    for (int k = 0; k <= 200; ++k) w = std::max(w, profile_m(zone_lo_x_m + (zone_hi_x_m - zone_lo_x_m) * k / 200.0));
+    return scale(t_s) * w;
+  }
   Vec3 pipe_end_displacement_m(const Vec3& end, double t_s) const { return displacement_m(end, t_s); }
-  double duration_s() const { return time_to_full_s; }
+  double duration_s() const { return start_s + time_to_full_s; }
 
   /// \brief The box with its floor cut into floor_strips pieces across the zone, each sinking at
   /// the rate of W at its centre (a trapdoor of steps that follows the profile); walls fixed. Same
