@@ -1,15 +1,21 @@
-// Paper 003's fault test in DEM, scaled: a UPVC pipe (DN50) buried 0.3 m deep in cohesive grains
-// standing for the silty sand, in the 1.5 m sandbox; the right 500 mm of the box (x > 1.0 m) rises
-// by 100 mm (the paper's "reverse fault" is this vertical uplift, REFERENCES.md). The pipe's ends
-// are held in translation to their box segments. Key numbers: the crown strain peaks beside the
-// measured ones (+1.12 % at S8, 0.05 m right of the fault; -0.39 % at S6, 0.25 m left of it).
+// Paper 003's fault and settlement tests in DEM, scaled: a UPVC pipe (DN50) buried 0.3 m deep in
+// cohesive grains standing for the silty sand, in the 1.5 m sandbox. Uplift: the right 500 mm of the
+// box (x > 1.0 m) rises by 100 mm (the paper's "reverse fault" is this vertical uplift,
+// REFERENCES.md). Settlement: the floor of the central 500 mm sinks by the paper's fitted profile,
+// 25 or 50 mm at the centre. The pipe's ends are held in translation to their box segments. Key
+// numbers: the crown strain peaks beside the measured ones (uplift: +1.12 % at S8, 0.05 m right of
+// the fault, -0.39 % at S6, 0.25 m left of it; settlement 25 mm: +0.20 / -0.22 %, 50 mm: +0.31 /
+// -0.33 %).
 //
-//   geohazards [--width 0.15] [--d-min 0.012] [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
+//   geohazards [--hazard uplift|settlement25|settlement50] [--width 0.15] [--d-min 0.012]
+//              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
 //              [--bond-strength 10000] [--packing FILE] [--out out/geohazards] [--threads N]
 //              [--check] [--full]
 //
+// The landslide is on springs only so far (examples/soil_springs).
+//
 // --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm (about 400,000).
-// Settlement and the landslide are on springs only so far (examples/soil_springs). --check exits
+// --check (uplift) exits
 // non-zero unless the crown's peak tension, within 0.25 m of the fault on the rising side, exceeds
 // the peak compression by at least 10 % (paper 003: 1.12 % against 0.39 %).
 #include <cstdio>
@@ -29,11 +35,10 @@ using Law = contact::CundallStrack;
 using Rolling = contact::YadeRolling;
 using Soil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells, contact::CohesiveBond>;
 using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
-using Sim = Simulator<Soil, Pipe, ground::VerticalDislocation>;
 
 struct Options {
   double width_m = 0.15, d_min_m = 0.012, d_max_m = 0.018, uplift_m = 0.1, speed_mps = 0.5, bond_strength_pa = 1.0e4;
-  std::string packing, out = "out/geohazards";
+  std::string packing, out = "out/geohazards", hazard = "uplift";
   bool check = false;
 };
 
@@ -120,6 +125,101 @@ double crown_at(const Pipe& pipe, double x) {
   return e;
 }
 
+/// One hazard on the packing: `amount_m` is the ground's largest movement (for the profiles).
+template <class G>
+int run(const Options& o, const dem::Packing& packing, const G& fault, double amount_m, double settle_s,
+        std::chrono::steady_clock::time_point t0) {
+  Soil soil = make_soil(o);
+  soil.particles = packing.particles;
+  Simulator<Soil, Pipe, G> sim(soil);
+  sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + o.uplift_m + 0.05));
+  const beam::LinearElastic upvc{pipe_e, 0.38, pipe_density};
+  auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(box_length, 0, pipe_z), 30,
+                                     beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), upvc);
+  Law surface{grain_e, stiffness_ratio, std::atan(std::tan(0.6 * phi_soil * pi / 180.0)) * 180.0 / pi};
+  sim.set_pipe({model, upvc, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::pinned, PipeEnd::pinned}, surface, {}});
+  sim.prepare();
+  std::printf("%zu grains, dt %.3g s, pipe every %d steps\n", sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every());
+
+  io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "ground_movement_m", "crown_tension", "crown_compression", "strain_s6", "strain_s8",
+                                                  "pipe_contacts"});
+  io::VtkSeries vtk(o.out, "geohazards");
+  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+  bool bonded = false;
+  int profile = 1;
+  const double fractions[3] = {0.25, 0.5, 1.0};
+  double next_frame = 0;
+  auto observe = [&](const auto& s) {
+    if (!bonded && s.time_s() >= 0.5 * settle_s) {
+      sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
+      bonded = true;
+    }
+    const auto c = crown_peaks(s.pipe());
+    const double up = s.ground_amount_m();
+    series.add({s.time_s(), up, c.tension, c.compression, crown_at(s.pipe(), 5 * gauge_spacing), crown_at(s.pipe(), 7 * gauge_spacing),
+                static_cast<double>(s.pipe_contacts().touching())});
+    // the pipe at a quarter, half and all of the movement
+    if (profile <= 3 && up >= fractions[profile - 1] * amount_m - 1e-9) {
+      beam::write_pipe_profile(o.out + "/profile_" + std::to_string(25 * (1 << (profile - 1))) + "pct.csv", s.pipe());
+      ++profile;
+    }
+    if (s.time_s() >= next_frame) {
+      vtk.write(s.soil.particles, s.time_s());
+      pipe_vtk.write(s.pipe(), s.time_s());
+      series.write();
+      next_frame += 0.05;
+    }
+  };
+  const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+  sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  observe(sim);
+  series.write();
+  beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
+
+  const auto c = crown_peaks(sim.pipe());
+  auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
+  // the measured peaks (paper 003; REFERENCES.md): uplift at S8 and S6, settlement without positions
+  const bool uplift = o.hazard == "uplift";
+  const double paper_t = uplift ? 1.12 : o.hazard == "settlement50" ? 0.31 : 0.20;
+  const double paper_c = uplift ? -0.39 : o.hazard == "settlement50" ? -0.33 : -0.22;
+  std::printf("\n%-40s %12s %10s %8s\n", ("at the full " + o.hazard).c_str(), "pipedem", "paper", "diff %");
+  std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, paper_t, rel(100 * c.tension, paper_t));
+  std::printf("%-40s %12.2f %10s\n", "  at x, m", c.tension_x, uplift ? "1.05" : "");
+  std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, paper_c, rel(100 * c.compression, paper_c));
+  std::printf("%-40s %12.2f %10s\n", "  at x, m", c.compression_x, uplift ? "0.75" : "");
+  std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * crown_at(sim.pipe(), 0.75), "");
+  std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * crown_at(sim.pipe(), 1.05), "");
+  std::printf("(band at the reference resolution: %s within 30 %% of the measured)\n", uplift ? "peak tension" : "both peaks");
+  io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});
+  if (uplift) measured.add({0.75, -0.39}), measured.add({1.05, 1.12});  // S6 and S8 at 100 mm
+  else measured.add({0.0, paper_t}), measured.add({box_length, paper_t}), measured.add({0.0, paper_c}), measured.add({box_length, paper_c});
+  measured.write();
+  const std::string what = uplift ? "uplift of the right block by " + std::to_string(static_cast<int>(std::lround(1e3 * o.uplift_m))) + " mm"
+                                  : "settlement of the central 500 mm, " + o.hazard.substr(10) + " mm";
+  const std::string plot =
+      "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
+      "set title 'paper 003: crown strain along the pipe, " + what + " (DEM, scaled)'\n"
+      "set xlabel 'x [m] from the left end'\nset ylabel 'crown strain [%]'\nset grid\n" +
+      (uplift ? "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : "") +
+      "plot 'profile_25pct.csv' using 3:($10*100) with lines lw 2 title '25 %', "
+      "'profile_50pct.csv' using 3:($10*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($10*100) with lines lw 2 "
+      "title '100 %', 'measured.csv' using 1:2 with " + (uplift ? "points pt 7 ps 1.5" : "points pt 2 ps 1.5") +
+      " title 'paper 003, measured peaks at the full movement'\n";
+  if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
+  std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (o.check && uplift) {
+    // the direction: tension on the rising side near the fault, above the compression
+    double t = 0;
+    for (const auto& q : beam::pipe_profile(sim.pipe()))
+      if (q.x_m > fault_x - 0.05 && q.x_m < fault_x + 0.25) t = std::max(t, q.crown_strain);
+    if (!(t > 1.1 * -c.compression)) {
+      std::fprintf(stderr, "check failed: crown tension %.3g near the fault on the rising side, compression %.3g\n", t, c.compression);
+      return 2;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,111 +235,40 @@ int main(int argc, char** argv) {
       else if (key == "--uplift") o.uplift_m = args.number();
       else if (key == "--speed") o.speed_mps = args.number();
       else if (key == "--bond-strength") o.bond_strength_pa = args.number();
+      else if (key == "--hazard") o.hazard = args.value();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
       else
-        throw input_error("option", key, "--width, --d-min, --d-max, --uplift, --speed, --bond-strength, --packing, --out, --threads, --check, --full");
+        throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --packing, --out, --threads, --check, --full");
     }
+    if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50")
+      throw input_error("--hazard", o.hazard, "uplift, settlement25 or settlement50");
     check::positive("--uplift", o.uplift_m);
     check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
     check::non_negative("--bond-strength", o.bond_strength_pa);
     if (!(o.d_max_m >= o.d_min_m && o.d_min_m > 0.002)) throw input_error("--d-min, --d-max", o.d_min_m, "0.002 < d_min <= d_max");
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     std::filesystem::create_directories(o.out);
-    std::printf("geohazards (paper 003, uplift): sandbox %.2f x %.2f m, %.2f m of grains %.0f-%.0f mm (Cundall-Strack E %.0f MPa, phi %.0f deg, "
+    std::printf("geohazards (paper 003, %s): sandbox %.2f x %.2f m, %.2f m of grains %.0f-%.0f mm (Cundall-Strack E %.0f MPa, phi %.0f deg, "
                 "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); the right block (x > %.2f m) "
-                "rises %.0f mm at %.2f m/s\n",
-                box_length, o.width_m, soil_height, 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
+                "rises %.0f mm at %.2f m/s (or the centre settles)\n",
+                o.hazard.c_str(), box_length, o.width_m, soil_height, 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
                 pipe_t, pipe_e / 1e9, pipe_z, soil_height - pipe_z, fault_x, 1e3 * o.uplift_m, o.speed_mps);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    Soil soil = make_soil(o);
-    soil.particles = packing.particles;
     const double settle_s = 0.1;  // the pipe's contacts settle, then the bonds form
-    const ground::VerticalDislocation fault{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}};
-    Sim sim(soil);
-    sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + o.uplift_m + 0.05));
-    const beam::LinearElastic upvc{pipe_e, 0.38, pipe_density};
-    auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(box_length, 0, pipe_z), 30,
-                                       beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), upvc);
-    Law surface{grain_e, stiffness_ratio, std::atan(std::tan(0.6 * phi_soil * pi / 180.0)) * 180.0 / pi};
-    sim.set_pipe({model, upvc, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::pinned, PipeEnd::pinned}, surface, {}});
-    sim.prepare();
-    std::printf("%zu grains, dt %.3g s, pipe every %d steps\n", sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every());
-
-    io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "uplift_m", "crown_tension", "crown_compression", "strain_s6", "strain_s8",
-                                                    "pipe_contacts"});
-    io::VtkSeries vtk(o.out, "geohazards");
-    io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-    bool bonded = false;
-    int profile = 1;
-    const double fractions[3] = {0.25, 0.5, 1.0};
-    double next_frame = 0;
-    auto observe = [&](const Sim& s) {
-      if (!bonded && s.time_s() >= 0.5 * settle_s) {
-        sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
-        bonded = true;
-      }
-      const auto c = crown_peaks(s.pipe());
-      const double up = s.ground_amount_m();
-      series.add({s.time_s(), up, c.tension, c.compression, crown_at(s.pipe(), 5 * gauge_spacing), crown_at(s.pipe(), 7 * gauge_spacing),
-                  static_cast<double>(s.pipe_contacts().touching())});
-      // the pipe at a quarter, half and all of the uplift
-      if (profile <= 3 && up >= fractions[profile - 1] * o.uplift_m - 1e-9) {
-        beam::write_pipe_profile(o.out + "/profile_" + std::to_string(25 * (1 << (profile - 1))) + "pct.csv", s.pipe());
-        ++profile;
-      }
-      if (s.time_s() >= next_frame) {
-        vtk.write(s.soil.particles, s.time_s());
-        pipe_vtk.write(s.pipe(), s.time_s());
-        series.write();
-        next_frame += 0.05;
-      }
-    };
-    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
-    sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
-    observe(sim);
-    series.write();
-    beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
-
-    const auto c = crown_peaks(sim.pipe());
-    auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
-    std::printf("\n%-40s %12s %10s %8s\n", "at the full uplift", "pipedem", "paper", "diff %");
-    std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, 1.12, rel(100 * c.tension, 1.12));
-    std::printf("%-40s %12.2f %10.2f\n", "  at x, m", c.tension_x, 1.05);
-    std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, -0.39, rel(100 * c.compression, -0.39));
-    std::printf("%-40s %12.2f %10.2f\n", "  at x, m", c.compression_x, 0.75);
-    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * crown_at(sim.pipe(), 0.75), "");
-    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * crown_at(sim.pipe(), 1.05), "");
-    std::printf("(band at the reference resolution: peak tension within 30 %% of 1.12 %%)\n");
-    io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});  // paper 003: S6 and S8 at 100 mm
-    measured.add({0.75, -0.39});
-    measured.add({1.05, 1.12});
-    measured.write();
-    const std::string up_mm = std::to_string(static_cast<int>(std::lround(1e3 * o.uplift_m)));
-    const std::string plot =
-        "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
-        "set title 'paper 003 fig. 7: crown strain along the pipe, uplift of the right block by " + up_mm + " mm (DEM, scaled)'\n"
-        "set xlabel 'x [m] (fault at 1.0 m; the right block rises)'\nset ylabel 'crown strain [%]'\nset grid\n"
-        "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n"
-        "plot 'profile_25pct.csv' using 3:($10*100) with lines lw 2 title '25 % of the uplift', "
-        "'profile_50pct.csv' using 3:($10*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($10*100) with lines lw 2 "
-        "title '100 %', 'measured.csv' using 1:2 with points pt 7 ps 1.5 title 'paper 003, measured at 100 mm (S6, S8)'\n";
-    if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
-    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (o.check) {
-      // the direction: tension on the rising side near the fault, above the compression
-      double t = 0;
-      for (const auto& q : beam::pipe_profile(sim.pipe()))
-        if (q.x_m > fault_x - 0.05 && q.x_m < fault_x + 0.25) t = std::max(t, q.crown_strain);
-      if (!(t > 1.1 * -c.compression)) {
-        std::fprintf(stderr, "check failed: crown tension %.3g near the fault on the rising side, compression %.3g\n", t, c.compression);
-        return 2;
-      }
-    }
+    if (o.hazard == "uplift")
+      return run(o, packing, ground::VerticalDislocation{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}}, o.uplift_m, settle_s, t0);
+    const bool deep = o.hazard == "settlement50";
+    // the paper's fits of the measured base settlement over the central 500 mm (REFERENCES.md),
+    // reached at the same mean rate as the uplift
+    const auto w = deep ? ground::FourierProfile::paper003_50mm(0.75) : ground::FourierProfile::paper003_25mm(0.75);
+    ground::Settlement sink{w, 0.5, 1.0, (deep ? 0.05 : 0.025) / o.speed_mps};
+    sink.start_s = settle_s;
+    return run(o, packing, sink, deep ? 0.04925 : 0.02487, settle_s, t0);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
