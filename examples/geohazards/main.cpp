@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -16,6 +16,7 @@
 // 10 % above the one at half of it.
 #include <cstdio>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
