@@ -197,21 +197,19 @@ int main(int argc, char** argv) {
     examples::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& key = args.key();
-      auto value = [&] { return args.value(); };
-      auto number = [&] { return args.number(); };
-      if (key == "--length") o.length_m = number();
-      else if (key == "--width") o.width_m = number();
-      else if (key == "--bedding") o.bedding_m = number();
-      else if (key == "--cover") o.cover_m = number();
-      else if (key == "--pull") o.pull_m = number();
-      else if (key == "--d-min") o.d_min_m = number();
-      else if (key == "--d-max") o.d_max_m = number();
-      else if (key == "--interface-friction") o.interface_friction_deg = number();
-      else if (key == "--porosity") o.porosity = number();
-      else if (key == "--wall-friction") o.wall_friction_deg = number();
-      else if (key == "--preparation") o.preparation = value();
-      else if (key == "--packing") o.packing = value();
-      else if (key == "--out") o.out = value();
+      if (key == "--length") o.length_m = args.number();
+      else if (key == "--width") o.width_m = args.number();
+      else if (key == "--bedding") o.bedding_m = args.number();
+      else if (key == "--cover") o.cover_m = args.number();
+      else if (key == "--pull") o.pull_m = args.number();
+      else if (key == "--d-min") o.d_min_m = args.number();
+      else if (key == "--d-max") o.d_max_m = args.number();
+      else if (key == "--interface-friction") o.interface_friction_deg = args.number();
+      else if (key == "--porosity") o.porosity = args.number();
+      else if (key == "--wall-friction") o.wall_friction_deg = args.number();
+      else if (key == "--preparation") o.preparation = args.value();
+      else if (key == "--packing") o.packing = args.value();
+      else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;

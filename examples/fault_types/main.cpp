@@ -218,15 +218,13 @@ int main(int argc, char** argv) {
     examples::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& key = args.key();
-      auto value = [&] { return args.value(); };
-      auto number = [&] { return args.number(); };
-      if (key == "--fault") o.fault = value();
-      else if (key == "--scale") o.scale = number();
-      else if (key == "--burial") o.burial_m = number();
-      else if (key == "--offset") o.offset_m = number();
-      else if (key == "--settle") o.settle_s = number();
-      else if (key == "--out") o.out = value();
-      else if (key == "--vtk-every") o.vtk_every_s = number();
+      if (key == "--fault") o.fault = args.value();
+      else if (key == "--scale") o.scale = args.number();
+      else if (key == "--burial") o.burial_m = args.number();
+      else if (key == "--offset") o.offset_m = args.number();
+      else if (key == "--settle") o.settle_s = args.number();
+      else if (key == "--out") o.out = args.value();
+      else if (key == "--vtk-every") o.vtk_every_s = args.number();
       else if (key == "--full") o.full = true;
       else if (key == "--batch") o.batch = true;
       else if (key == "--check") o.check = true;

@@ -196,23 +196,21 @@ int main(int argc, char** argv) {
     examples::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& key = args.key();
-      auto value = [&] { return args.value(); };
-      auto number = [&] { return args.number(); };
       if (key == "--dip") {
-        const auto v = value();
+        const auto v = args.value();
         o.dips = v == "both" ? std::vector<double>{61.0, 45.0} : parse_list(v);
-      } else if (key == "--length") o.length_m = number();
-      else if (key == "--width") o.width_m = number();
-      else if (key == "--height") o.height_m = number();
-      else if (key == "--burial") o.burial_m = number();
-      else if (key == "--offsets") o.offsets_m = parse_list(value());
-      else if (key == "--d-min") o.d_min_m = number();
-      else if (key == "--d-max") o.d_max_m = number();
-      else if (key == "--grain-density") o.grain_density = number();
-      else if (key == "--rolling") o.rolling = number();
-      else if (key == "--step-fraction") o.step_fraction = number();
-      else if (key == "--packing") o.packing = value();
-      else if (key == "--out") o.out = value();
+      } else if (key == "--length") o.length_m = args.number();
+      else if (key == "--width") o.width_m = args.number();
+      else if (key == "--height") o.height_m = args.number();
+      else if (key == "--burial") o.burial_m = args.number();
+      else if (key == "--offsets") o.offsets_m = parse_list(args.value());
+      else if (key == "--d-min") o.d_min_m = args.number();
+      else if (key == "--d-max") o.d_max_m = args.number();
+      else if (key == "--grain-density") o.grain_density = args.number();
+      else if (key == "--rolling") o.rolling = args.number();
+      else if (key == "--step-fraction") o.step_fraction = args.number();
+      else if (key == "--packing") o.packing = args.value();
+      else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--full") {

@@ -150,17 +150,15 @@ int main(int argc, char** argv) {
     examples::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& key = args.key();
-      auto value = [&] { return args.value(); };
-      auto number = [&] { return args.number(); };
-      if (key == "--length") o.length_m = number();
-      else if (key == "--width") o.width_m = number();
-      else if (key == "--height") o.height_m = number();
-      else if (key == "--grain-d") o.grain_d_m = number();
-      else if (key == "--slip") o.slip_m = number();
-      else if (key == "--pipe-modulus") o.pipe_modulus_pa = number();
-      else if (key == "--rolling-alpha") o.rolling_alpha = number();
-      else if (key == "--packing") o.packing = value();
-      else if (key == "--out") o.out = value();
+      if (key == "--length") o.length_m = args.number();
+      else if (key == "--width") o.width_m = args.number();
+      else if (key == "--height") o.height_m = args.number();
+      else if (key == "--grain-d") o.grain_d_m = args.number();
+      else if (key == "--slip") o.slip_m = args.number();
+      else if (key == "--pipe-modulus") o.pipe_modulus_pa = args.number();
+      else if (key == "--rolling-alpha") o.rolling_alpha = args.number();
+      else if (key == "--packing") o.packing = args.value();
+      else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
