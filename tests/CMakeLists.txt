@@ -20,9 +20,11 @@ function(pipedem_add_test concern)
   set_tests_properties(${concern} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
 endfunction()
 
-foreach(concern core contact integrate search walls dem beam ground soil coupling static)
+foreach(concern core contact integrate search walls dem beam ground soil coupling static io)
   pipedem_add_test(${concern})
 endforeach()
+# the AFL++ corpus and crashing inputs that test_io replays (scripts/fuzz.sh adds to them)
+target_compile_definitions(test_io PRIVATE PIPEDEM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 if(PIPEDEM_CONSUMER_TESTS AND NOT PIPEDEM_SANITIZE)
   add_test(NAME consumer_find_package

@@ -1,10 +1,13 @@
 #pragma once
 // What every example's command line shares: options read one by one, each value checked as it is
-// read (a bad one raises pipedem::input_error naming the option), the thread count, and the
-// progress line of a packing that settles.
+// read (a bad one raises pipedem::input_error naming the option), options kept in a parameter file
+// (`--parameters FILE`, pipedem/io/parameter_file.hpp: each `name value` line reads as `--name value`
+// at that place, so later options override it), the thread count, and the progress line of a
+// packing that settles.
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <pipedem/pipedem.hpp>
 
@@ -16,33 +19,32 @@ namespace examples {
 
 class Arguments {
  public:
-  Arguments(int argc, char** argv) : argc_(argc), argv_(argv) {}
-  /// Moves to the next option; false when none is left.
+  Arguments(int argc, char** argv) : words_(argv + (argc > 0 ? 1 : 0), argv + argc) {}
+  explicit Arguments(std::vector<std::string> words) : words_(std::move(words)) {}
+  /// Moves to the next option; false when none is left. A parameter file is spliced in here.
   bool next() {
-    if (++k_ >= argc_) return false;
-    key_ = argv_[k_];
-    return true;
+    for (;;) {
+      if (k_ >= words_.size()) return false;
+      key_ = words_[k_++];
+      if (key_ != "--parameters") return true;
+      const std::string path = value();
+      std::vector<std::string> spliced;
+      for (const auto& p : pipedem::io::load_parameters(path)) {
+        spliced.push_back("--" + p.name);
+        spliced.push_back(p.value);
+      }
+      words_.insert(words_.begin() + static_cast<std::ptrdiff_t>(k_), spliced.begin(), spliced.end());
+    }
   }
   const std::string& key() const { return key_; }
   bool is(const char* name) const { return key_ == name; }
   /// The option's value, the next word.
   std::string value() {
-    if (k_ + 1 >= argc_) throw pipedem::input_error(key_, "missing", "a value");
-    return argv_[++k_];
+    if (k_ >= words_.size()) throw pipedem::input_error(key_, "missing", "a value");
+    return words_[k_++];
   }
   /// The option's value as a number (all of it, finite).
-  double number() {
-    const std::string v = value();
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != v.size() || !std::isfinite(x)) throw pipedem::input_error(key_, v, "a finite number");
-    return x;
-  }
+  double number() { return pipedem::io::parse_number(key_, value()); }
   /// --threads N: the OpenMP thread count (ignored in a build without OpenMP).
   void threads() {
     const double n = number();
@@ -53,9 +55,8 @@ class Arguments {
   }
 
  private:
-  int argc_;
-  char** argv_;
-  int k_ = 0;
+  std::vector<std::string> words_;
+  std::size_t k_ = 0;
   std::string key_;
 };
 

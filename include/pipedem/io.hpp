@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// \brief Module header: atomic output files, CSV tables, VTK series, the progress line.
+/// \brief Module header: atomic output files, CSV tables, VTK series, parameter files, the progress line.
 #include "pipedem/io/atomic_file.hpp"
 #include "pipedem/io/csv.hpp"
 #include "pipedem/io/gnuplot.hpp"
+#include "pipedem/io/parameter_file.hpp"
 #include "pipedem/io/pipe_vtk.hpp"
 #include "pipedem/io/progress.hpp"
 #include "pipedem/io/vtk.hpp"
