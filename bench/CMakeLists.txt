@@ -12,3 +12,7 @@ target_link_libraries(bench_leave_out PRIVATE pipedem::pipedem benchmark::benchm
 
 add_executable(bench_beam_newmark beam_newmark.cpp)
 target_link_libraries(bench_beam_newmark PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)
+
+# error against run time for the cases with closed forms (docs/accuracy.md); a plain program
+add_executable(bench_accuracy accuracy.cpp)
+target_link_libraries(bench_accuracy PRIVATE pipedem::pipedem pipedem_warnings)

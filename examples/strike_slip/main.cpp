@@ -6,7 +6,12 @@
 //
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE]
-//               [--out out/strike_slip] [--threads N] [--check] [--full]
+//               [--dt-fraction 0.2] [--beam-every N] [--out out/strike_slip] [--threads N]
+//               [--check] [--full]
+//
+// --dt-fraction is the step as a fraction of the estimated stable limit; --beam-every the DEM steps
+// per pipe step (0, the default: chosen from the contact stiffness). bench/coupled_accuracy.sh
+// sweeps both against the finest run.
 //
 // --full is the paper's 80 x 30 cm box, 29.5 cm of 1 cm grains (the particle count follows from the
 // porosity: about 80,000; the paper's 115,000 do not fit, REFERENCES.md). Key numbers: peak tensile
@@ -41,7 +46,8 @@ using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search
 
 struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
-  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1;
+  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
+  int beam_every = 0;
   std::string packing, out = "out/strike_slip";
   bool check = false;
 };
@@ -158,16 +164,20 @@ int main(int argc, char** argv) {
       else if (key == "--pipe-modulus") o.pipe_modulus_pa = args.number();
       else if (key == "--rolling-alpha") o.rolling_alpha = args.number();
       else if (key == "--packing") o.packing = args.value();
+      else if (key == "--dt-fraction") o.dt_fraction = args.number();
+      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
-        throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --out, "
-                                         "--threads, --check, --full");
+        throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, "
+                                         "--dt-fraction, --beam-every, --out, --threads, --check, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
     check::non_negative("--rolling-alpha", o.rolling_alpha);
+    check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::in_range("--grain-d", o.grain_d_m, 0.002, 0.05, "[0.002, 0.05] m");
     if (!(o.height_m > pipe_d + 4 * o.grain_d_m)) throw input_error("--height", o.height_m, "> D + 4 grain diameters (the pipe buried)");
     if (!(o.width_m > pipe_d + 2 * o.slip_m + 4 * o.grain_d_m)) throw input_error("--width", o.width_m, "> D + 2 slip + 4 grain diameters");
@@ -181,6 +191,7 @@ int main(int argc, char** argv) {
 
     Soil soil = make_soil<Soil>(o);
     soil.particles = packing.particles;
+    soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
     const double settle_s = 0.05, x_f = 0.5 * o.length_m;
     // the offset is of the +x block relative to the -x one; each moves half of it (paper: both halves at 5 cm/s)
     const ground::StrikeSlip fault{x_f, 90.0, ground::Ramp{2 * slip_rate, o.slip_m, settle_s}, ground::MovingBlock::both};
@@ -192,7 +203,9 @@ int main(int argc, char** argv) {
     // the ends move with their blocks (paper: "displacements along the strike direction are
     // constrained at the two extreme nodes"); stiffness-proportional damping 2e-4 s (the paper
     // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
-    sim.set_pipe({model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}});
+    Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
+    setup.beam_every = o.beam_every;
+    sim.set_pipe(setup);
     sim.prepare();
     const auto n = sim.soil.particles.size();
     std::printf("%zu grains, dt %.3g s (%.2f of the limit; the rolling spring sets it), pipe every %d steps\n", n, sim.soil.dt_s(),
@@ -281,7 +294,11 @@ int main(int argc, char** argv) {
         "plot 'strike_slip.csv' using ($2*1000):5 with lines lw 2 title 'pipedem', " + std::to_string(intercept) + " + " +
         std::to_string(slope / 1000) + " * x with lines dt 2 title 'line'\nunset multiplot\n";
     if (!io::run_gnuplot(o.out + "/strike_slip.plt", plot)) std::printf("(gnuplot missing: strike_slip.plt left for later)\n");
-    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("wall time %.0f s\n", wall_s);
+    // one line for scripts (bench/coupled_accuracy.sh)
+    std::printf("key: ratio=%.6g tension=%.6g compression=%.6g force_slope=%.6g dt_s=%.6g beam_every=%d wall_s=%.3f\n", ratio,
+                at_end.tension, at_end.compression, slope, sim.soil.dt_s(), sim.beam_every(), wall_s);
     if (o.check) {
       const double f_end = force_curve.empty() ? 0 : force_curve.back()[1];
       if (!(ratio > 1.1 && f_end > 1.1 * f_half)) {  // tension at least 10 % above compression; the force grows
