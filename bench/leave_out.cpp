@@ -7,6 +7,12 @@
 //   periodic   + Periodic<0> over [-L/2, 3L/2), twice the box     (same physics: nothing meets across)
 //   no_walls   bare without its walls                          (the cost of 5 walls)
 //   simulator  Simulator<Soil<LinearSpringDashpot>, none, none> (no pipe, no ground: should be bare)
+// and one coupled scene, the same grains with a pipe (2 cm, 8 Newmark elements, free ends) laid
+// on their surface across the box, free to settle onto them:
+//   pipe          Simulator<Soil, Pipe, none>          (the pipe's cost: contacts, loads, Newmark;
+//                 the box as walls::box's finite rectangles, not the planes above)
+//   pipe_ground   Simulator<Soil, Pipe, ground::Still> (the same rectangles from the ground's
+//                 container; nothing moves, so the same physics: the ground slot's cost)
 // Counter: ns per particle-step. A slot set to none should cost nothing beyond bare.
 #include <benchmark/benchmark.h>
 
@@ -88,6 +94,47 @@ void BM_leave_out_simulator(benchmark::State& state) {
       200.0 * static_cast<double>(sim.soil.particles.size()) * 1e-9,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+using CoupledPipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::SmallDisplacement, beam::Newmark>;
+
+template <class Sim>
+void run_coupled(benchmark::State& state, bool ground) {
+  const double side = 2.2 * settle::radius_m * 12;
+  settle::Soil reference;
+  settle::configure(reference, side);
+  dem::Soil<Law> soil;
+  soil.law = reference.law;
+  // the ground's container is walls::box's finite rectangles; the scene without ground gets the same
+  const Vec3 box_hi(side, side, 2 * side);
+  soil.walls = ground ? std::vector<walls::Wall>{} : walls::box(Vec3::Zero(), box_hi, 0b011111);
+  soil.time_step.time_step_s = settle::time_step_s;
+  soil.search.skin = reference.search.skin;
+  soil.warn = [](const std::string&) {};
+  soil.particles = settled();
+  const double d = 0.02;
+  double top = 0;  // the highest grain under the pipe
+  for (index_t i = 0; i < soil.particles.size(); ++i)
+    if (std::abs(soil.particles.position_m(1, i) - 0.5 * side) < 0.5 * d + settle::radius_m)
+      top = std::max(top, soil.particles.position_m(2, i) + settle::radius_m);
+  const beam::LinearElastic material{1e9, 0.4, 1000.0};  // a polymer pipe
+  const double z = top + 0.5 * d;
+  const auto model = beam::Model::straight(Vec3(0, 0.5 * side, z), Vec3(side, 0.5 * side, z), 8,
+                                           beam::AnnularSection::from_diameters(d, d - 0.004), material);
+  Sim sim(soil);
+  if constexpr (Sim::has_ground) sim.set_ground(ground::Still{}, Vec3::Zero(), box_hi, 0b011111);
+  else sim.set_soil_box(Vec3::Zero(), box_hi);
+  sim.set_pipe({model, material, beam::Newmark{}, {PipeEnd::free, PipeEnd::free}, reference.law});
+  sim.prepare();
+  for (int k = 0; k < 2000; ++k) sim.step();  // the pipe settles onto the grains
+  for (auto _ : state)
+    for (int k = 0; k < 200; ++k) sim.step();
+  state.counters["ns/particle-step"] = benchmark::Counter(
+      200.0 * static_cast<double>(sim.soil.particles.size()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["pipe_contacts"] = static_cast<double>(sim.pipe_contacts().touching());
+}
+void BM_leave_out_pipe(benchmark::State& s) { run_coupled<Simulator<dem::Soil<Law>, CoupledPipe, none>>(s, false); }
+void BM_leave_out_pipe_ground(benchmark::State& s) { run_coupled<Simulator<dem::Soil<Law>, CoupledPipe, ground::Still>>(s, true); }
 }  // namespace
 
 BENCHMARK(BM_leave_out_bare)->Unit(benchmark::kMillisecond);
@@ -97,4 +144,6 @@ BENCHMARK(BM_leave_out_damping)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_periodic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_no_walls)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_simulator)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_leave_out_pipe)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_leave_out_pipe_ground)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

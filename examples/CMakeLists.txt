@@ -44,3 +44,8 @@ set_target_properties(geohazards PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CUR
 # the direction at a tiny size: crown tension near the fault on the rising side at least 10 % above the compression
 add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --d-max 0.024 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_out)
+
+# what a scene does not need is left out of its binary: the settle scene includes pipedem.hpp whole
+# but links no beam code (strike_slip is the control that must carry some)
+add_test(NAME settle_carries_no_beam_code
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:settle> -DCONTROL=$<TARGET_FILE:strike_slip> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
