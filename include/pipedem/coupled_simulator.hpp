@@ -11,10 +11,14 @@
 /// average (an implicit Newmark step, or an explicit one where the pipe's stable step allows).
 #include <cmath>
 #include <cstdio>
-#include <sstream>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <type_traits>
+#include <typeinfo>
 
 #include "pipedem/beam/pipe.hpp"
 #include "pipedem/core/none.hpp"
@@ -22,7 +26,9 @@
 #include "pipedem/dem/soil.hpp"
 #include "pipedem/ground/concepts.hpp"
 #include "pipedem/ground/still.hpp"
+#include "pipedem/io/atomic_file.hpp"
 #include "pipedem/io/progress.hpp"
+#include "pipedem/io/state_archive.hpp"
 #include "pipedem/pipe_ends.hpp"
 
 namespace pipedem {
@@ -105,6 +111,9 @@ class Simulator {
 
   /// Steps until simulated time `end_s`, calling observer(*this) every `every` steps; with
   /// `progress`, a progress line (step, time, ground movement, ETA, particle-steps per second).
+  /// A run that goes unstable stops with instability_error; if its state is still finite (a
+  /// particle caught outrunning its contacts, a step the stiffening contacts made unstable), the
+  /// observer sees that last state first, so that what it writes ends there.
   void run_until(double end_s, const std::function<void(const Simulator&)>& observer = {}, std::size_t every = 1,
                  bool progress = false) {
     if (!prepared_) prepare();
@@ -113,7 +122,12 @@ class Simulator {
     std::optional<io::Progress> line;
     if (progress) line.emplace(total, soil.particles.size());
     while (soil.time_s() < end_s - 0.5 * soil.dt_s()) {
-      step();
+      try {
+        step();
+      } catch (const instability_error&) {
+        if (observer && state_is_finite()) observer(*this);
+        throw;
+      }
       if (observer && soil.step_count() % every == 0) observer(*this);
       if (line) {
         char extra[64];
@@ -125,6 +139,13 @@ class Simulator {
   }
 
   double time_s() const { return soil.time_s(); }
+  /// Particles (positions, velocities) and pipe (displacements) all finite.
+  bool state_is_finite() const {
+    if (!soil.particles.position_m.allFinite() || !soil.particles.velocity_mps.allFinite()) return false;
+    if constexpr (has_pipe)
+      if (pipe_ && !pipe_->displacements().allFinite()) return false;
+    return true;
+  }
   const Ground& ground() const { return ground_; }
   /// The relative offset (or movement) of the ground at the current time [m].
   double ground_amount_m() const {
@@ -159,7 +180,49 @@ class Simulator {
   /// The pipe-contact stable step estimate [s] (has_pipe), infinity otherwise.
   double pipe_contact_time_step_limit_s() const { return pipe_limit_s_; }
 
+  /// \brief Writes the whole state that evolves (soil with its contact histories, pipe with its
+  /// plastic history, pipe contacts, the loads summed towards the next pipe step, time and step
+  /// counters; the ground movement follows from the time) to `path`, under a temporary name renamed
+  /// when complete. A scene built by the same code and given to load_checkpoint() continues the run
+  /// bit for bit.
+  void save_checkpoint(const std::filesystem::path& path) {
+    if (!prepared_) prepare();
+    io::AtomicFile f(path);
+    auto& o = f.stream();
+    o << checkpoint_magic << '\n';
+    io::StateWriter w(o);
+    std::string signature = checkpoint_signature();
+    w(signature);
+    state(w);
+    f.commit();
+  }
+  /// \brief Reads a checkpoint of save_checkpoint() into this simulator, which must be built from the
+  /// same scene (the same composed type; the laws and settings come from the code). Throws
+  /// input_error naming the file on a file of another type or a short or damaged file.
+  void load_checkpoint(const std::filesystem::path& path) {
+    if (!prepared_) prepare();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw input_error("checkpoint", path.string(), "a readable file");
+    std::string magic;
+    if (!std::getline(in, magic) || magic != checkpoint_magic) throw input_error("checkpoint", path.string(), std::string("a file starting '") + checkpoint_magic + "'");
+    io::StateReader r(in, path.string());
+    std::string signature;
+    r(signature);
+    if (signature != checkpoint_signature())
+      throw input_error("checkpoint", path.string(), "a checkpoint of the same Simulator type (it holds " + signature.substr(0, 120) + ")");
+    state(r);
+  }
+
  private:
+  static constexpr const char* checkpoint_magic = "pipedem-checkpoint 1";
+  static std::string checkpoint_signature() { return typeid(Simulator).name(); }
+
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(soil, beam_every_, since_beam_, pipe_limit_s_, node_load_, load_sum_, weight_, reference_, soil_rebuilds_);
+    if constexpr (has_pipe) ar(*pipe_, contacts_, state_);
+  }
+
   void prepare_pipe() {
     if constexpr (has_pipe) {
       if (!setup_) throw input_error("pipe", "not set", "set_pipe(...) before the first step (or none in the Pipe slot)");

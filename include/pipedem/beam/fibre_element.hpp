@@ -79,6 +79,13 @@ class FibreElement {
     tangent(3, 9) -= t;
     tangent(9, 3) -= t;
   }
+  /// The three integration sections (at 0, L/2, L).
+  const std::array<FibreSection<Material>, 3>& sections() const { return sections_; }
+  /// The sections' plastic history and last strains, for checkpoints.
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(sections_, last_);
+  }
   void commit() {
     for (auto& s : sections_) s.commit();
   }

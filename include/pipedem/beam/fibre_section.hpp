@@ -43,6 +43,13 @@ class FibreSection {
   SectionForces forces(const SectionStrain& e) const { return evaluate(e, nullptr); }
   /// Accept the trial history of the last respond() (the step converged).
   void commit() { committed_ = trial_; }
+  /// The fibres' committed material states (plastic strain, back stress), fibre by fibre.
+  const std::vector<typename Material::State>& committed() const { return committed_; }
+  /// The fibres' plastic history, for checkpoints.
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(committed_, trial_);
+  }
 
   /// Axial strain at the outer surface: crown (+z), invert (-z), springlines (+y, -y).
   struct SurfaceStrains {

@@ -124,6 +124,12 @@ class Pipe {
     else return 0;
   }
   const Solver& solver() const { return solver_; }
+  /// \brief The state that evolves (displacements, velocities, accelerations, nodal triads, the
+  /// elements' plastic history, time), for checkpoints. Read into a pipe set up from the same model.
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(u_, v_, a_, reaction_, f_int_, load_, rotation_, geometry_, elements_, last_iterations_, time_, steps_);
+  }
 
   /// The explicit solver's stable step [s] for the initial tangent and lumped mass, damping included.
   double stable_step_s() const requires(!Solver::implicit) {

@@ -84,6 +84,13 @@ struct ContactList {
     }
   }
 
+  /// The state a checkpoint keeps: the pairs, their histories and the key order the next rebuild
+  /// merges against (the rest is scratch).
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(pairs, keys, history, gather_offsets, gather_entries, by_key_);
+  }
+
  private:
   /// out = 0..count-1 ordered by bucket(q) in [0, buckets) (counting sort), then by `less` within a
   /// bucket (insertion sort: buckets hold a few pairs).

@@ -140,6 +140,11 @@ class PipeContacts {
   }
 
   const std::vector<Contact>& contacts() const { return list_; }
+  /// The contacts with their histories and the particles binned near the pipe, for checkpoints.
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(list_, near_, cells_, group_start_, by_element_start_, by_element_, element_load_, element_count_hint_);
+  }
   std::size_t touching() const {
     std::size_t n = 0;
     for (const auto& c : list_) n += c.touching;

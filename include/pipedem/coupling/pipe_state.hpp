@@ -17,6 +17,10 @@ struct PipeState {
   double radius_m = 0.0;
 
   std::size_t nodes() const { return static_cast<std::size_t>(node_position_m.cols()); }
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(node_position_m, node_velocity_mps, node_spin_radps, elements, radius_m);
+  }
 };
 
 /// Where a point lies relative to one element's segment: the parameter s of its projection

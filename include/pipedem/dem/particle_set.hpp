@@ -191,6 +191,12 @@ struct ParticleSet {
     return e;
   }
 
+  /// The whole state, for checkpoints (pipedem/io/state_archive.hpp).
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(position_m, velocity_mps, spin_radps, force_n, torque_nm, radius_m, mass_kg, inertia_kgm2, material, id, next_id_);
+  }
+
  private:
   id_t next_id_ = 0;
 };

@@ -53,6 +53,10 @@ struct TimeStepSettings {
   double recommended_fraction = 0.2;      ///< a step above this fraction of the limit draws a warning
   bool force = false;                     ///< run a step above the estimated limit anyway
   bool recheck_at_rebuild = true;         ///< re-check against the actual contacts at each rebuild
+  /// A particle that moves more than this fraction of its radius in one step has outrun its contacts
+  /// (they resolve an overlap over many steps): the run stops with instability_error while the state
+  /// is still finite, so that observers can write it. Infinity: never.
+  double runaway_fraction = 0.5;
 };
 
 /// \brief DEM soil composed from policies; `pipedem::none` in the Rolling, Cohesion or Periodic
@@ -146,6 +150,8 @@ class Soil {
     }
     check::positive("time_step.assumed_contacts", time_step.assumed_contacts);
     check::in_range("time_step.recommended_fraction", time_step.recommended_fraction, 1e-6, 1.0, "(0, 1]");
+    if (!(time_step.runaway_fraction > 0.0))
+      throw input_error("time_step.runaway_fraction", time_step.runaway_fraction, "> 0 (infinity: never stop for it)");
     setup_limit_s_ = setup_time_step_limit();
     if (time_step.time_step_s == 0.0) time_step.time_step_s = time_step.recommended_fraction * setup_limit_s_;
     check::positive("time_step.time_step_s", time_step.time_step_s);
@@ -227,6 +233,15 @@ class Soil {
   /// The set-up estimate of the stable step [s] (assumed contacts).
   double setup_time_step_limit_s() const { return setup_limit_s_; }
   const contact_list_type& particle_contacts() const { return pp_; }
+  /// \brief The state that evolves (particles, moving walls, the step, contact lists with their
+  /// histories, the references of the next rebuild), for checkpoints; the scene's settings (laws,
+  /// policies) come from the code that builds it. Read into a soil prepared from the same scene.
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(particles, walls, time_step.time_step_s, steps_, rebuilds_, time_s_, setup_limit_s_, wall_travel_m_, inv_mass_, reference_,
+       wall_reference_, pp_, wp_, candidates_, index_of_id_);
+    prepared_size_ = particles.size();
+  }
   const contact_list_type& wall_contacts() const { return wp_; }
 
   /// Particle-particle pairs now in contact (overlap > 0).
@@ -344,17 +359,37 @@ class Soil {
 
   bool needs_rebuild() {
     const auto n = static_cast<std::int64_t>(particles.size());
+    const double dt2 = time_step.time_step_s * time_step.time_step_s, runaway_fraction = time_step.runaway_fraction;
     double max_sq = 0.0;
-    bool bad = false;
-#pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad)
+    bool bad = false, runaway = false;
+#pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad, runaway)
     for (std::int64_t k = 0; k < n; ++k) {
       const auto i = static_cast<Eigen::Index>(k);
       const double d = (particles.position_m.col(i) - reference_.col(i)).squaredNorm();
-      bad = bad || !std::isfinite(d) || !std::isfinite(particles.velocity_mps.col(i).squaredNorm());
+      const double v2 = particles.velocity_mps.col(i).squaredNorm();
+      bad = bad || !std::isfinite(d) || !std::isfinite(v2);
+      runaway = runaway || v2 * dt2 > runaway_fraction * runaway_fraction * particles.radius_m[i] * particles.radius_m[i];
       max_sq = std::max(max_sq, d);
     }
     if (bad) report_non_finite();
+    if (runaway) report_runaway();
     return std::sqrt(max_sq) + wall_travel_m_ > 0.5 * search.skin_m() || search.skin_m() == 0.0;
+  }
+
+  /// Stops the run while the state is still finite, so that the observers can write it.
+  [[noreturn]] void report_runaway() const {
+    const double dt = time_step.time_step_s, runaway_fraction = time_step.runaway_fraction;
+    for (index_t i = 0; i < particles.size(); ++i) {
+      const double moved = particles.velocity_mps.col(i).norm() * dt;
+      if (moved > runaway_fraction * particles.radius_m[i]) {
+        std::ostringstream s;
+        s.precision(4);
+        s << "moves " << moved << " m in one step, more than " << runaway_fraction << " of its radius " << particles.radius_m[i]
+          << " m (speed " << particles.velocity_mps.col(i).norm() << " m/s): the step is too large for its contacts";
+        throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[i]), s.str());
+      }
+    }
+    throw instability_error(steps_, time_s_, "a particle", "moves more than half its radius in one step");
   }
 
   [[noreturn]] void report_non_finite() const {
