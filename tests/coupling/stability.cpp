@@ -110,4 +110,9 @@ TEST_CASE("paper 001's contrast: kn = 1e2 N/m, rolling spring 30 N m/rad, pipe a
 TEST_CASE("paper 001's extreme soft pipe at 1e4 Pa (as printed), corotational" * doctest::test_suite("slow")) {
   paper001<beam::Pipe<EulerBernoulli, LinearElastic, beam::Corotational, beam::Newmark>>(1e4, 0.1);
 }
+TEST_CASE("a steel pipe (2e11 Pa) in paper 001's soft soil (kn = 1e2 N/m)" * doctest::test_suite("slow")) {
+  // the largest stiffness contrast of issue 7's list: the pipe is 1e9 times stiffer than a contact
+  // per unit length, so it hardly moves; what must hold is the grains' step
+  paper001<beam::Pipe<EulerBernoulli, LinearElastic, beam::SmallDisplacement, beam::Newmark>>(2e11, 1e-4);
+}
 }  // namespace stability_test
