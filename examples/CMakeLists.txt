@@ -37,6 +37,10 @@ set_target_properties(strike_slip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CU
 # the direction at a tiny size: tension at least 10 % above compression, the largest force growing with slip
 add_test(NAME example_strike_slip COMMAND strike_slip --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/test_out)
+# SIGINT writes a checkpoint and exits cleanly; the resumed run ends where an uninterrupted one does
+add_test(NAME example_strike_slip_interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/strike_slip/interrupt_test.sh $<TARGET_FILE:strike_slip>
+                 ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/interrupt_test)
 
 add_executable(geohazards geohazards/main.cpp)
 target_link_libraries(geohazards PRIVATE pipedem::pipedem pipedem_warnings)

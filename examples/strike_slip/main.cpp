@@ -6,8 +6,14 @@
 //
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE]
-//               [--dt-fraction 0.2] [--beam-every N] [--out out/strike_slip] [--threads N]
-//               [--check] [--full]
+//               [--dt-fraction 0.2] [--beam-every N] [--resume CHECKPOINT]
+//               [--out out/strike_slip] [--threads N] [--check] [--full]
+//
+// SIGINT or SIGTERM (Ctrl-C) stops the run at the end of a step: the outputs so far and
+// <out>/checkpoint.bin are written and the program exits with 128 + the signal's number.
+// --resume continues from such a checkpoint, with the same scene options and packing (the state
+// comes from the file); its time series start at the checkpoint, so give it another --out to keep
+// the first part's.
 //
 // --dt-fraction is the step as a fraction of the estimated stable limit; --beam-every the DEM steps
 // per pipe step (0, the default: chosen from the contact stiffness). bench/coupled_accuracy.sh
@@ -48,7 +54,7 @@ struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
   double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
   int beam_every = 0;
-  std::string packing, out = "out/strike_slip";
+  std::string packing, resume, out = "out/strike_slip";
   bool check = false;
 };
 
@@ -166,12 +172,13 @@ int main(int argc, char** argv) {
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--resume") o.resume = args.value();
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, "
-                                         "--dt-fraction, --beam-every, --out, --threads, --check, --full");
+                                         "--dt-fraction, --beam-every, --resume, --out, --threads, --check, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
@@ -207,6 +214,11 @@ int main(int argc, char** argv) {
     setup.beam_every = o.beam_every;
     sim.set_pipe(setup);
     sim.prepare();
+    if (!o.resume.empty()) {
+      sim.load_checkpoint(o.resume);
+      std::printf("resumed from %s at step %zu, t = %.6g s\n", o.resume.c_str(), sim.soil.step_count(), sim.time_s());
+    }
+    io::install_stop_handlers();
     const auto n = sim.soil.particles.size();
     std::printf("%zu grains, dt %.3g s (%.2f of the limit; the rolling spring sets it), pipe every %d steps\n", n, sim.soil.dt_s(),
                 sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
@@ -246,6 +258,15 @@ int main(int argc, char** argv) {
     };
     const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
     sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+    if (sim.stopped()) {
+      const std::string checkpoint = o.out + "/checkpoint.bin";
+      sim.save_checkpoint(checkpoint);
+      series.write();
+      nodes.write();
+      std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", io::stop_signal(),
+                  sim.soil.step_count(), sim.time_s(), checkpoint.c_str(), checkpoint.c_str());
+      return 128 + io::stop_signal();
+    }
     observe(sim);
     series.write();
     nodes.write();

@@ -29,6 +29,7 @@
 #include "pipedem/io/atomic_file.hpp"
 #include "pipedem/io/progress.hpp"
 #include "pipedem/io/state_archive.hpp"
+#include "pipedem/io/stop_signal.hpp"
 #include "pipedem/pipe_ends.hpp"
 
 namespace pipedem {
@@ -113,7 +114,9 @@ class Simulator {
   /// `progress`, a progress line (step, time, ground movement, ETA, particle-steps per second).
   /// A run that goes unstable stops with instability_error; if its state is still finite (a
   /// particle caught outrunning its contacts, a step the stiffening contacts made unstable), the
-  /// observer sees that last state first, so that what it writes ends there.
+  /// observer sees that last state first, so that what it writes ends there. After
+  /// io::install_stop_handlers(), SIGINT or SIGTERM ends the run at the end of a step: stopped()
+  /// is then true, and the caller writes a checkpoint and its outputs.
   void run_until(double end_s, const std::function<void(const Simulator&)>& observer = {}, std::size_t every = 1,
                  bool progress = false) {
     if (!prepared_) prepare();
@@ -122,6 +125,10 @@ class Simulator {
     std::optional<io::Progress> line;
     if (progress) line.emplace(total, soil.particles.size());
     while (soil.time_s() < end_s - 0.5 * soil.dt_s()) {
+      if (io::stop_signal() != 0) {
+        stopped_ = true;
+        break;
+      }
       try {
         step();
       } catch (const instability_error&) {
@@ -135,8 +142,10 @@ class Simulator {
         line->update(soil.step_count() - first, soil.time_s(), extra);
       }
     }
-    if (line) line->update(soil.step_count() - first, soil.time_s(), "done", true);
+    if (line) line->update(soil.step_count() - first, soil.time_s(), stopped_ ? "stopped" : "done", true);
   }
+  /// Whether run_until() returned early because a stop signal arrived.
+  bool stopped() const { return stopped_; }
 
   double time_s() const { return soil.time_s(); }
   /// Particles (positions, velocities) and pipe (displacements) all finite.
@@ -349,6 +358,7 @@ class Simulator {
   std::size_t first_wall_ = 0;
   bool prepared_ = false;
   bool auto_step_ = false;
+  bool stopped_ = false;
   int beam_every_ = 1, since_beam_ = 0;
   double pipe_limit_s_ = std::numeric_limits<double>::infinity();
   // pipe: empty when has_pipe is false

@@ -8,4 +8,5 @@
 #include "pipedem/io/pipe_vtk.hpp"
 #include "pipedem/io/progress.hpp"
 #include "pipedem/io/state_archive.hpp"
+#include "pipedem/io/stop_signal.hpp"
 #include "pipedem/io/vtk.hpp"

@@ -241,6 +241,12 @@ class Soil {
     ar(particles, walls, time_step.time_step_s, steps_, rebuilds_, time_s_, setup_limit_s_, wall_travel_m_, inv_mass_, reference_,
        wall_reference_, pp_, wp_, candidates_, index_of_id_);
     prepared_size_ = particles.size();
+    // the per-pair scratch follows the lists read (a restored list need not have the size of the
+    // scene's first one)
+    pair_force_.resize(3, static_cast<Eigen::Index>(pp_.size()));
+    pair_torque_.resize(3, 2 * static_cast<Eigen::Index>(pp_.size()));
+    wall_force_.resize(3, static_cast<Eigen::Index>(wp_.size()));
+    wall_torque_.resize(3, static_cast<Eigen::Index>(wp_.size()));
   }
   const contact_list_type& wall_contacts() const { return wp_; }
 

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# A run sent SIGINT writes its outputs and a checkpoint and exits with 130; resumed from the
+# checkpoint, it ends in the same state, bit for bit, as a run never interrupted (the key line's
+# strains at the full slip are compared as printed, to 6 significant digits, and the final pipe
+# profile file byte for byte).
+#   interrupt_test.sh <strike_slip executable> <work dir>
+set -euo pipefail
+exe=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+scene=(--width 0.2 --height 0.14 --grain-d 0.02 --slip 0.01)
+"$exe" "${scene[@]}" --out "$work/whole" > "$work/whole.log" 2>&1
+"$exe" "${scene[@]}" --packing "$work/whole/packing.txt" --out "$work/first" > "$work/first.log" 2>&1 &
+pid=$!
+# wait for the coupled run's progress line, then interrupt it part way
+for _ in $(seq 1 600); do
+  grep -q "ground" "$work/first.log" 2> /dev/null && break
+  sleep 0.05
+done
+sleep 1
+kill -INT "$pid"
+rc=0
+wait "$pid" || rc=$?
+tail -2 "$work/first.log"
+[ "$rc" -eq 130 ] || { echo "exit code $rc after SIGINT, expected 130"; exit 1; }
+[ -s "$work/first/checkpoint.bin" ] || { echo "no checkpoint written"; exit 1; }
+[ ! -e "$work/first/checkpoint.bin.tmp" ] || { echo "a half-written checkpoint was left"; exit 1; }
+# the series written so far is whole: a header and complete rows of six columns
+awk -F, 'NR > 1 && NF != 6 { bad = 1 } END { exit bad }' "$work/first/strike_slip.csv" || { echo "a broken row in the series"; exit 1; }
+"$exe" "${scene[@]}" --packing "$work/whole/packing.txt" --resume "$work/first/checkpoint.bin" --out "$work/resumed" > "$work/resumed.log" 2>&1
+grep "^resumed from" "$work/resumed.log"
+strains() { grep '^key:' "$1" | tr ' ' '\n' | grep -E '^(ratio|tension|compression)='; }
+diff <(strains "$work/whole.log") <(strains "$work/resumed.log") || { echo "the resumed run ended elsewhere"; exit 1; }
+cmp "$work/whole/profile.csv" "$work/resumed/profile.csv" || { echo "the final pipe profiles differ"; exit 1; }
+echo "interrupted at $(grep -o 'step [0-9]*, t = [0-9.e-]* s' "$work/first.log" | tail -1), resumed to the uninterrupted end state"
