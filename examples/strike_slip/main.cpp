@@ -7,7 +7,11 @@
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE]
 //               [--dt-fraction 0.2] [--beam-every N] [--resume CHECKPOINT]
-//               [--out out/strike_slip] [--threads N] [--check] [--full]
+//               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--full]
+//
+// --check-error runs the scene again on the same packing at half the step with the pipe stepped
+// every DEM step (the reference of bench/coupled_accuracy.sh) and prints the key numbers' relative
+// differences: this run's error estimate for its step and subcycling.
 //
 // SIGINT or SIGTERM (Ctrl-C) stops the run at the end of a step: the outputs so far and
 // <out>/checkpoint.bin are written and the program exits with 128 + the signal's number.
@@ -55,7 +59,7 @@ struct Options {
   double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
   int beam_every = 0;
   std::string packing, resume, out = "out/strike_slip";
-  bool check = false;
+  bool check = false, check_error = false;
 };
 
 // paper 001, table 1
@@ -153,6 +157,145 @@ double max_node_force(const Sim& s) {
   return m;
 }
 
+/// What one run gives: the key numbers at the full slip, and the exit code (0, or 128 + the stop
+/// signal that ended it early).
+struct RunResult {
+  int exit_code = 0;
+  double ratio = 0, tension = 0, compression = 0, force_slope = 0, force_at_end = 0, force_at_half = 0;
+};
+
+/// The coupled run on a packing: set-up, the slip with its observers and outputs, the key numbers.
+RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::steady_clock::time_point t0) {
+  Soil soil = make_soil<Soil>(o);
+  soil.particles = packing.particles;
+  soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
+  const double settle_s = 0.05, x_f = 0.5 * o.length_m;
+  // the offset is of the +x block relative to the -x one; each moves half of it (paper: both halves at 5 cm/s)
+  const ground::StrikeSlip fault{x_f, 90.0, ground::Ramp{2 * slip_rate, o.slip_m, settle_s}, ground::MovingBlock::both};
+  Sim sim(soil);
+  sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.1), ends_and_floor);
+  const beam::LinearElastic material{o.pipe_modulus_pa, 0.3, pipe_density};
+  auto model = beam::Model::straight(Vec3(0, 0, pipe_z(o)), Vec3(o.length_m, 0, pipe_z(o)), elements,
+                                     beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), material);
+  // the ends move with their blocks (paper: "displacements along the strike direction are
+  // constrained at the two extreme nodes"); stiffness-proportional damping 2e-4 s (the paper
+  // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
+  Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
+  setup.beam_every = o.beam_every;
+  sim.set_pipe(setup);
+  sim.prepare();
+  if (!o.resume.empty()) {
+    sim.load_checkpoint(o.resume);
+    std::printf("resumed from %s at step %zu, t = %.6g s\n", o.resume.c_str(), sim.soil.step_count(), sim.time_s());
+  }
+  io::install_stop_handlers();
+  const auto n = sim.soil.particles.size();
+  std::printf("%zu grains, dt %.3g s (%.2f of the limit; the rolling spring sets it), pipe every %d steps\n", n, sim.soil.dt_s(),
+              sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
+
+  io::CsvTable series(o.out + "/strike_slip.csv", {"time_s", "slip_m", "max_tensile_strain", "max_compressive_strain", "max_node_force_n",
+                                                   "pipe_contacts"});
+  io::VtkSeries vtk(o.out, "strike_slip");
+  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+  // force-displacement of the nodes beside the fault (paper 001 fig. 8)
+  coupling::NodeHistory nodes(o.out + "/node_force_displacement.csv", {elements / 2 - 2, elements / 2 - 1, elements / 2 + 1, elements / 2 + 2});
+  StrainPeaks peak, at_end, middle;  // over the run; at the full slip; at the full slip within L/4 of the fault
+  std::vector<std::array<double, 2>> force_curve;  // slip, largest node force
+  int profile = 1;
+  double next_frame = 0;
+  auto observe = [&](const Sim& s) {
+    const auto p = strain_peaks(s.pipe(), x_f, o.length_m);
+    at_end = p;
+    middle = strain_peaks(s.pipe(), x_f, 0.25 * o.length_m);
+    if (p.tension > peak.tension) peak.tension = p.tension, peak.tension_x = p.tension_x;
+    if (p.compression < peak.compression) peak.compression = p.compression, peak.compression_x = p.compression_x;
+    const double f = max_node_force(s), slip = s.ground_amount_m();
+    series.add({s.time_s(), slip, p.tension, p.compression, f, static_cast<double>(s.pipe_contacts().touching())});
+    nodes.add(s);
+    if (slip > 0) force_curve.push_back({slip, f});
+    // the particle force per node at a quarter, half, three quarters and all of the slip (fig. 5)
+    if (profile <= 4 && slip >= 0.25 * profile * o.slip_m - 1e-9) {
+      coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
+      ++profile;
+    }
+    if (s.time_s() >= next_frame) {
+      vtk.write(s.soil.particles, s.time_s());
+      pipe_vtk.write(s.pipe(), s.time_s());
+      series.write();
+      nodes.write();
+      next_frame += 0.05;
+    }
+  };
+  const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+  sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  if (sim.stopped()) {
+    const std::string checkpoint = o.out + "/checkpoint.bin";
+    sim.save_checkpoint(checkpoint);
+    series.write();
+    nodes.write();
+    std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", io::stop_signal(),
+                sim.soil.step_count(), sim.time_s(), checkpoint.c_str(), checkpoint.c_str());
+    RunResult stopped;
+    stopped.exit_code = 128 + io::stop_signal();
+    return stopped;
+  }
+  observe(sim);
+  series.write();
+  nodes.write();
+  beam::write_pipe_profile(o.out + "/profile.csv", sim.pipe());
+
+  // the largest force against slip: least-squares line and its coefficient of determination,
+  // past the first quarter of the slip (the start, where the end walls set off at full speed
+  // against soil at rest, kinks the end elements: measured)
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, f_half = 0, m = 0;
+  for (const auto& [x, y] : force_curve) {
+    if (x <= 0.5 * o.slip_m) f_half = y;
+    if (x < 0.25 * o.slip_m) continue;
+    sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y, m += 1;
+  }
+  const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx), intercept = (sy - slope * sx) / m;
+  const double r2 = std::pow(m * sxy - sx * sy, 2) / ((m * sxx - sx * sx) * (m * syy - sy * sy));
+  const double ratio = at_end.tension / -at_end.compression;
+  auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
+  std::printf("\n%-50s %12s %10s %8s\n", "", "pipedem", "paper", "diff %");
+  std::printf("%-50s %12.3e (x %.2f m)\n", "peak tensile strain at the full slip", at_end.tension, at_end.tension_x);
+  std::printf("%-50s %12.3e (x %.2f m)\n", "peak compressive strain at the full slip", at_end.compression, at_end.compression_x);
+  std::printf("%-50s %12.3f %10.2f %8.1f\n", "tension over compression (the key number)", ratio, 1.22, rel(ratio, 1.22));
+  std::printf("%-50s %12.3f %10.2f %8.1f\n", "  the same within L/4 of the fault", middle.tension / -middle.compression, 1.22,
+              rel(middle.tension / -middle.compression, 1.22));
+  std::printf("%-50s %12.3f %10.2f %8.1f\n", "  the same, peaks over the whole run", peak.tension / -peak.compression, 1.22,
+              rel(peak.tension / -peak.compression, 1.22));
+  std::printf("%-50s %12.3e / %.3e (x %.2f / %.2f m)\n", "  peaks over the run, tension / compression", peak.tension, peak.compression,
+              peak.tension_x, peak.compression_x);
+  std::printf("%-50s %12.2f %10s\n", "largest node force against slip, N/m", slope, "");
+  std::printf("%-50s %12.3f %10s\n", "  intercept, N", intercept, "");
+  std::printf("%-50s %12.3f %10s\n", "  R^2 of the line past 1/4 of the slip", r2, "linear");
+  std::printf("(band at the reference resolution: tension over compression in [1.0, 1.5])\n");
+  std::printf("%zu grains, %zu steps, %zu pair-list rebuilds\n", n, sim.soil.step_count(), sim.soil.rebuild_count());
+  const std::string plot =
+      "set terminal pngcairo size 1300,900\nset output 'strike_slip.png'\nset datafile separator ','\nset multiplot layout 2,2 title "
+      "'paper 001 (strike-slip, scaled)'\nset grid\n"
+      "set title 'fig. 5: particle force per node'\nset xlabel 'x [m]'\nset ylabel 'F_y [N]'\n"
+      "plot for [p in '25 50 75 100'] 'pipe_loads_'.p.'.csv' using 3:5 with linespoints title p.' % of the slip'\n"
+      "set title 'fig. 7: peak strains'\nset xlabel 'slip [mm]'\nset ylabel 'strain'\n"
+      "plot 'strike_slip.csv' using ($2*1000):3 with lines lw 2 title 'tension', '' using ($2*1000):(-$4) with lines lw 2 title '-compression'\n"
+      "set title 'fig. 8: force-displacement beside the fault'\nset xlabel 'u_y [mm]'\nset ylabel 'F_y [N]'\n"
+      "plot for [k in '" + std::to_string(elements / 2 - 2) + " " + std::to_string(elements / 2 - 1) + " " + std::to_string(elements / 2 + 1) +
+      " " + std::to_string(elements / 2 + 2) +
+      "'] 'node_force_displacement.csv' using ($3==k+0 ? $5*1000 : 1/0):8 with points pt 7 ps 0.3 title 'node '.k\n"
+      "set title 'fig. 9: largest node force against slip'\nset xlabel 'slip [mm]'\nset ylabel 'F [N]'\n"
+      "plot 'strike_slip.csv' using ($2*1000):5 with lines lw 2 title 'pipedem', " + std::to_string(intercept) + " + " +
+      std::to_string(slope / 1000) + " * x with lines dt 2 title 'line'\nunset multiplot\n";
+  if (!io::run_gnuplot(o.out + "/strike_slip.plt", plot)) std::printf("(gnuplot missing: strike_slip.plt left for later)\n");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("wall time %.0f s\n", wall_s);
+  // one line for scripts (bench/coupled_accuracy.sh)
+  std::printf("key: ratio=%.6g tension=%.6g compression=%.6g force_slope=%.6g dt_s=%.6g beam_every=%d wall_s=%.3f\n", ratio,
+              at_end.tension, at_end.compression, slope, sim.soil.dt_s(), sim.beam_every(), wall_s);
+  const double f_end = force_curve.empty() ? 0 : force_curve.back()[1];
+  return {0, ratio, at_end.tension, at_end.compression, slope, f_end, f_half};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,11 +317,13 @@ int main(int argc, char** argv) {
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--resume") o.resume = args.value();
       else if (key == "--out") o.out = args.value();
-      else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
+      else if (key == "--threads") args.threads();
+      else if (key == "--check") o.check = true;
+      else if (key == "--check-error") o.check_error = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, "
-                                         "--dt-fraction, --beam-every, --resume, --out, --threads, --check, --full");
+                                         "--dt-fraction, --beam-every, --resume, --out, --threads, --check, --check-error, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
@@ -196,135 +341,35 @@ int main(int argc, char** argv) {
                 elements, pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    Soil soil = make_soil<Soil>(o);
-    soil.particles = packing.particles;
-    soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
-    const double settle_s = 0.05, x_f = 0.5 * o.length_m;
-    // the offset is of the +x block relative to the -x one; each moves half of it (paper: both halves at 5 cm/s)
-    const ground::StrikeSlip fault{x_f, 90.0, ground::Ramp{2 * slip_rate, o.slip_m, settle_s}, ground::MovingBlock::both};
-    Sim sim(soil);
-    sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.1), ends_and_floor);
-    const beam::LinearElastic material{o.pipe_modulus_pa, 0.3, pipe_density};
-    auto model = beam::Model::straight(Vec3(0, 0, pipe_z(o)), Vec3(o.length_m, 0, pipe_z(o)), elements,
-                                       beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), material);
-    // the ends move with their blocks (paper: "displacements along the strike direction are
-    // constrained at the two extreme nodes"); stiffness-proportional damping 2e-4 s (the paper
-    // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
-    Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
-    setup.beam_every = o.beam_every;
-    sim.set_pipe(setup);
-    sim.prepare();
-    if (!o.resume.empty()) {
-      sim.load_checkpoint(o.resume);
-      std::printf("resumed from %s at step %zu, t = %.6g s\n", o.resume.c_str(), sim.soil.step_count(), sim.time_s());
+    const auto result = run_scene(o, packing, t0);
+    if (result.exit_code != 0) return result.exit_code;
+    if (o.check_error) {
+      // the finest settings of bench/coupled_accuracy.sh: half the step, the pipe every step
+      Options fine = o;
+      fine.dt_fraction = 0.5 * o.dt_fraction;
+      fine.beam_every = 1;
+      fine.resume.clear();
+      fine.out = o.out + "/check_error";
+      std::filesystem::create_directories(fine.out);
+      std::printf("\n--check-error: the same scene and packing at %.3g of the stable limit with the pipe every step (into %s)\n",
+                  fine.dt_fraction, fine.out.c_str());
+      const auto ref = run_scene(fine, packing, std::chrono::steady_clock::now());
+      if (ref.exit_code != 0) return ref.exit_code;
+      auto rel = [](double a, double b) { return 100.0 * std::abs(a / b - 1.0); };
+      std::printf("\nerror estimate against the finer run:\n%-42s %12s %12s %9s\n", "", "this run", "finer run", "diff %");
+      std::printf("%-42s %12.4f %12.4f %9.3f\n", "tension over compression", result.ratio, ref.ratio, rel(result.ratio, ref.ratio));
+      std::printf("%-42s %12.4e %12.4e %9.3f\n", "peak tensile strain at the full slip", result.tension, ref.tension, rel(result.tension, ref.tension));
+      std::printf("%-42s %12.4e %12.4e %9.3f\n", "peak compressive strain at the full slip", result.compression, ref.compression,
+                  rel(result.compression, ref.compression));
+      std::printf("%-42s %12.2f %12.2f %9.1f\n", "largest node force against slip, N/m", result.force_slope, ref.force_slope,
+                  rel(result.force_slope, ref.force_slope));
+      std::printf("(the packing is the same: this is the error of the step and the subcycling, not of the grain size; docs/accuracy.md)\n");
     }
-    io::install_stop_handlers();
-    const auto n = sim.soil.particles.size();
-    std::printf("%zu grains, dt %.3g s (%.2f of the limit; the rolling spring sets it), pipe every %d steps\n", n, sim.soil.dt_s(),
-                sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
-
-    io::CsvTable series(o.out + "/strike_slip.csv", {"time_s", "slip_m", "max_tensile_strain", "max_compressive_strain", "max_node_force_n",
-                                                     "pipe_contacts"});
-    io::VtkSeries vtk(o.out, "strike_slip");
-    io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-    // force-displacement of the nodes beside the fault (paper 001 fig. 8)
-    coupling::NodeHistory nodes(o.out + "/node_force_displacement.csv", {elements / 2 - 2, elements / 2 - 1, elements / 2 + 1, elements / 2 + 2});
-    StrainPeaks peak, at_end, middle;  // over the run; at the full slip; at the full slip within L/4 of the fault
-    std::vector<std::array<double, 2>> force_curve;  // slip, largest node force
-    int profile = 1;
-    double next_frame = 0;
-    auto observe = [&](const Sim& s) {
-      const auto p = strain_peaks(s.pipe(), x_f, o.length_m);
-      at_end = p;
-      middle = strain_peaks(s.pipe(), x_f, 0.25 * o.length_m);
-      if (p.tension > peak.tension) peak.tension = p.tension, peak.tension_x = p.tension_x;
-      if (p.compression < peak.compression) peak.compression = p.compression, peak.compression_x = p.compression_x;
-      const double f = max_node_force(s), slip = s.ground_amount_m();
-      series.add({s.time_s(), slip, p.tension, p.compression, f, static_cast<double>(s.pipe_contacts().touching())});
-      nodes.add(s);
-      if (slip > 0) force_curve.push_back({slip, f});
-      // the particle force per node at a quarter, half, three quarters and all of the slip (fig. 5)
-      if (profile <= 4 && slip >= 0.25 * profile * o.slip_m - 1e-9) {
-        coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
-        ++profile;
-      }
-      if (s.time_s() >= next_frame) {
-        vtk.write(s.soil.particles, s.time_s());
-        pipe_vtk.write(s.pipe(), s.time_s());
-        series.write();
-        nodes.write();
-        next_frame += 0.05;
-      }
-    };
-    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
-    sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
-    if (sim.stopped()) {
-      const std::string checkpoint = o.out + "/checkpoint.bin";
-      sim.save_checkpoint(checkpoint);
-      series.write();
-      nodes.write();
-      std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", io::stop_signal(),
-                  sim.soil.step_count(), sim.time_s(), checkpoint.c_str(), checkpoint.c_str());
-      return 128 + io::stop_signal();
-    }
-    observe(sim);
-    series.write();
-    nodes.write();
-    beam::write_pipe_profile(o.out + "/profile.csv", sim.pipe());
-
-    // the largest force against slip: least-squares line and its coefficient of determination,
-    // past the first quarter of the slip (the start, where the end walls set off at full speed
-    // against soil at rest, kinks the end elements: measured)
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, f_half = 0, m = 0;
-    for (const auto& [x, y] : force_curve) {
-      if (x <= 0.5 * o.slip_m) f_half = y;
-      if (x < 0.25 * o.slip_m) continue;
-      sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y, m += 1;
-    }
-    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx), intercept = (sy - slope * sx) / m;
-    const double r2 = std::pow(m * sxy - sx * sy, 2) / ((m * sxx - sx * sx) * (m * syy - sy * sy));
-    const double ratio = at_end.tension / -at_end.compression;
-    auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
-    std::printf("\n%-50s %12s %10s %8s\n", "", "pipedem", "paper", "diff %");
-    std::printf("%-50s %12.3e (x %.2f m)\n", "peak tensile strain at the full slip", at_end.tension, at_end.tension_x);
-    std::printf("%-50s %12.3e (x %.2f m)\n", "peak compressive strain at the full slip", at_end.compression, at_end.compression_x);
-    std::printf("%-50s %12.3f %10.2f %8.1f\n", "tension over compression (the key number)", ratio, 1.22, rel(ratio, 1.22));
-    std::printf("%-50s %12.3f %10.2f %8.1f\n", "  the same within L/4 of the fault", middle.tension / -middle.compression, 1.22,
-                rel(middle.tension / -middle.compression, 1.22));
-    std::printf("%-50s %12.3f %10.2f %8.1f\n", "  the same, peaks over the whole run", peak.tension / -peak.compression, 1.22,
-                rel(peak.tension / -peak.compression, 1.22));
-    std::printf("%-50s %12.3e / %.3e (x %.2f / %.2f m)\n", "  peaks over the run, tension / compression", peak.tension, peak.compression,
-                peak.tension_x, peak.compression_x);
-    std::printf("%-50s %12.2f %10s\n", "largest node force against slip, N/m", slope, "");
-    std::printf("%-50s %12.3f %10s\n", "  intercept, N", intercept, "");
-    std::printf("%-50s %12.3f %10s\n", "  R^2 of the line past 1/4 of the slip", r2, "linear");
-    std::printf("(band at the reference resolution: tension over compression in [1.0, 1.5])\n");
-    std::printf("%zu grains, %zu steps, %zu pair-list rebuilds\n", n, sim.soil.step_count(), sim.soil.rebuild_count());
-    const std::string plot =
-        "set terminal pngcairo size 1300,900\nset output 'strike_slip.png'\nset datafile separator ','\nset multiplot layout 2,2 title "
-        "'paper 001 (strike-slip, scaled)'\nset grid\n"
-        "set title 'fig. 5: particle force per node'\nset xlabel 'x [m]'\nset ylabel 'F_y [N]'\n"
-        "plot for [p in '25 50 75 100'] 'pipe_loads_'.p.'.csv' using 3:5 with linespoints title p.' % of the slip'\n"
-        "set title 'fig. 7: peak strains'\nset xlabel 'slip [mm]'\nset ylabel 'strain'\n"
-        "plot 'strike_slip.csv' using ($2*1000):3 with lines lw 2 title 'tension', '' using ($2*1000):(-$4) with lines lw 2 title '-compression'\n"
-        "set title 'fig. 8: force-displacement beside the fault'\nset xlabel 'u_y [mm]'\nset ylabel 'F_y [N]'\n"
-        "plot for [k in '" + std::to_string(elements / 2 - 2) + " " + std::to_string(elements / 2 - 1) + " " + std::to_string(elements / 2 + 1) +
-        " " + std::to_string(elements / 2 + 2) +
-        "'] 'node_force_displacement.csv' using ($3==k+0 ? $5*1000 : 1/0):8 with points pt 7 ps 0.3 title 'node '.k\n"
-        "set title 'fig. 9: largest node force against slip'\nset xlabel 'slip [mm]'\nset ylabel 'F [N]'\n"
-        "plot 'strike_slip.csv' using ($2*1000):5 with lines lw 2 title 'pipedem', " + std::to_string(intercept) + " + " +
-        std::to_string(slope / 1000) + " * x with lines dt 2 title 'line'\nunset multiplot\n";
-    if (!io::run_gnuplot(o.out + "/strike_slip.plt", plot)) std::printf("(gnuplot missing: strike_slip.plt left for later)\n");
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("wall time %.0f s\n", wall_s);
-    // one line for scripts (bench/coupled_accuracy.sh)
-    std::printf("key: ratio=%.6g tension=%.6g compression=%.6g force_slope=%.6g dt_s=%.6g beam_every=%d wall_s=%.3f\n", ratio,
-                at_end.tension, at_end.compression, slope, sim.soil.dt_s(), sim.beam_every(), wall_s);
     if (o.check) {
-      const double f_end = force_curve.empty() ? 0 : force_curve.back()[1];
-      if (!(ratio > 1.1 && f_end > 1.1 * f_half)) {  // tension at least 10 % above compression; the force grows
+      // tension at least 10 % above compression; the force grows
+      if (!(result.ratio > 1.1 && result.force_at_end > 1.1 * result.force_at_half)) {
         std::fprintf(stderr, "check failed: tension over compression %.3f (needs > 1.1), largest force %.3g N at the slip against %.3g N at half\n",
-                     ratio, f_end, f_half);
+                     result.ratio, result.force_at_end, result.force_at_half);
         return 2;
       }
     }

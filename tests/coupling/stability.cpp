@@ -115,4 +115,47 @@ TEST_CASE("a steel pipe (2e11 Pa) in paper 001's soft soil (kn = 1e2 N/m)" * doc
   // per unit length, so it hardly moves; what must hold is the grains' step
   paper001<beam::Pipe<EulerBernoulli, LinearElastic, beam::SmallDisplacement, beam::Newmark>>(2e11, 1e-4);
 }
+TEST_CASE("a reverse fault offset of 1.5 pipe diameters: no instability, no grain out of the moving container" *
+          doctest::test_suite("slow")) {
+  using S = dem::Soil<Law, none, integrate::LocalDamping<>>;
+  using P = beam::Pipe<EulerBernoulli, beam::BilinearSteel, beam::Corotational, beam::Newmark>;
+  const double r = 0.005, d = 0.02, lx = 0.3, ly = 0.06, lz = 0.1, offset = 1.5 * d;
+  S soil;
+  soil.warn = [](const std::string&) {};
+  soil.law = {.normal_stiffness_npm = 1e4, .tangential_stiffness_npm = 5e3, .normal_damping_nspm = 0.05, .friction_coefficient = 0.5};
+  soil.integrator.coefficient = 0.2;
+  const double a = 2.0 * r * 1.001;
+  for (int i = 0; i < static_cast<int>(lx / a); ++i)
+    for (int j = 0; j < static_cast<int>(ly / a); ++j)
+      for (int k = 0; k < static_cast<int>(lz / a); ++k) {
+        const Vec3 x(a * (i + 0.5), -0.5 * ly + a * (j + 0.5), a * (k + 0.5));
+        if (std::hypot(x.y(), x.z() - 0.5 * lz) >= 0.5 * d + r) soil.particles.add(x, r, 2500);
+      }
+  Simulator<S, P, ground::DipSlip> sim(soil);
+  const ground::DipSlip fault{0.5 * lx, 0.5 * lz, 45.0, ground::Sense::reverse, ground::Ramp{0.5, offset, 0.0}, ground::MovingBlock::plus_x};
+  const Vec3 lo(0, -0.5 * ly, 0), hi(lx, 0.5 * ly, lz + 0.05);
+  sim.set_ground(fault, lo, hi, 0b011111);
+  const beam::BilinearSteel steel{.young_modulus_pa = 2e9, .tangent_modulus_pa = 2e7, .yield_tension_pa = 2e7, .yield_compression_pa = -2e7,
+                                  .density_kgm3 = 2000};
+  auto m = beam::Model::straight(Vec3(0, 0, 0.5 * lz), Vec3(lx, 0, 0.5 * lz), 12, beam::AnnularSection::from_diameters(d, d - 0.002),
+                                 LinearElastic{steel.young_modulus_pa, 0.3, steel.density_kgm3});
+  sim.set_pipe({m, steel, beam::Newmark{0.5, 0.25, 0.0, 1e-4}, {PipeEnd::fixed, PipeEnd::fixed}, soil.law});
+  sim.prepare();
+  const auto n = sim.soil.particles.size();
+  CHECK_NOTHROW(sim.run_until(fault.duration_s() + 1e-9));
+  CHECK(sim.ground_amount_m() == doctest::Approx(offset));
+  const auto& p = sim.soil.particles;
+  REQUIRE(p.size() == n);
+  CHECK(p.position_m.allFinite());
+  // inside the container, which the hanging wall has carried up and across by the offset (the top is open)
+  const Vec3 slack(offset + r, 1e-9, offset + r);
+  for (index_t i = 0; i < p.size(); ++i) {
+    CHECK((p.position_m.col(i).array() >= (lo - slack).array()).all());
+    CHECK((p.position_m.col(i).array() <= (hi + slack).array()).all());
+  }
+  // the pipe followed the ground: its hanging-wall end rose by offset sin(45 deg)
+  const auto& u = sim.pipe().displacements();
+  CHECK(u[beam::Model::dof(12, 2)] == doctest::Approx(offset * std::sin(pi / 4)).epsilon(1e-6));
+  CHECK(u.allFinite());
+}
 }  // namespace stability_test
