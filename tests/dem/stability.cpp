@@ -3,7 +3,8 @@
 // (linear springs, no dashpot, no friction), so that its energy is known from outside the code:
 // kinetic + gravitational + the springs' 1/2 kn delta^2 summed by brute force over every pair and
 // wall, against the initial energy. At 0.2 of the estimated limit the energy closes within 1 %; at
-// 0.9 it stays bounded (no NaN, nothing leaves the box, energy within 10 % of the initial).
+// 0.9 it stays bounded (no NaN, nothing leaves the box, energy within 10 % of the initial). In the
+// slow suite: the sanitizer pass leaves them out.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -92,7 +93,7 @@ void check(const Outcome& fine, const Outcome& coarse) {
   CHECK(coarse.worst_energy_error < 0.10);  // 0.9 of the limit: bounded
 }
 
-TEST_CASE("size ratio 1:10 in one packing: energy within 1 % at 0.2 of the limit, bounded at 0.9") {
+TEST_CASE("size ratio 1:10 in one packing: energy within 1 % at 0.2 of the limit, bounded at 0.9" * doctest::test_suite("slow")) {
   const double side = 0.08, height = 0.2, r_small = 0.001, r_large = 0.01;
   auto s = frictionless_box(side, height);
   std::mt19937 rng(5);
@@ -110,7 +111,7 @@ TEST_CASE("size ratio 1:10 in one packing: energy within 1 % at 0.2 of the limit
   check(fine, coarse);
 }
 
-TEST_CASE("an impact that reaches 10 % overlap: the analytic overlap, energy within 1 % at 0.2, bounded at 0.9") {
+TEST_CASE("an impact that reaches 10 % overlap: the analytic overlap, energy within 1 % at 0.2, bounded at 0.9" * doctest::test_suite("slow")) {
   // two spheres r = 1 cm head-on; v chosen so that delta_max = v sqrt(m_eff / kn) = 0.1 r
   const double r = 0.01, side = 0.2;
   auto s = frictionless_box(side, side);
@@ -125,7 +126,7 @@ TEST_CASE("an impact that reaches 10 % overlap: the analytic overlap, energy wit
   check(fine, coarse);
 }
 
-TEST_CASE("a sphere 1e4 times lighter under a heavy one on the floor: energy within 1 % at 0.2, bounded at 0.9") {
+TEST_CASE("a sphere 1e4 times lighter under a heavy one on the floor: energy within 1 % at 0.2, bounded at 0.9" * doctest::test_suite("slow")) {
   const double r = 0.01, side = 0.1, height = 0.2;
   auto s = frictionless_box(side, height);
   s.particles.add(Vec3(0.05, 0.05, r), r, 10.0);                 // light, on the floor
