@@ -2,7 +2,8 @@
 # A run sent SIGINT writes its outputs and a checkpoint and exits with 130; resumed from the
 # checkpoint, it ends in the same state, bit for bit, as a run never interrupted (the key line's
 # strains at the full slip are compared as printed, to 6 significant digits, and the final pipe
-# profile file byte for byte).
+# profile file byte for byte). So does a run resumed from the checkpoint an uninterrupted run wrote
+# on its own (--checkpoint-every).
 #   interrupt_test.sh <strike_slip executable> <work dir>
 set -euo pipefail
 exe=$1
@@ -10,7 +11,8 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 scene=(--width 0.2 --height 0.14 --grain-d 0.02 --slip 0.01)
-"$exe" "${scene[@]}" --out "$work/whole" > "$work/whole.log" 2>&1
+"$exe" "${scene[@]}" --checkpoint-every 0.1 --out "$work/whole" > "$work/whole.log" 2>&1
+[ -s "$work/whole/checkpoint.bin" ] || { echo "no checkpoint written at the interval"; exit 1; }
 "$exe" "${scene[@]}" --packing "$work/whole/packing.txt" --out "$work/first" > "$work/first.log" 2>&1 &
 pid=$!
 # wait for the coupled run's progress line, then interrupt it part way
@@ -33,4 +35,7 @@ grep "^resumed from" "$work/resumed.log"
 strains() { grep '^key:' "$1" | tr ' ' '\n' | grep -E '^(ratio|tension|compression)='; }
 diff <(strains "$work/whole.log") <(strains "$work/resumed.log") || { echo "the resumed run ended elsewhere"; exit 1; }
 cmp "$work/whole/profile.csv" "$work/resumed/profile.csv" || { echo "the final pipe profiles differ"; exit 1; }
+"$exe" "${scene[@]}" --packing "$work/whole/packing.txt" --resume "$work/whole/checkpoint.bin" --out "$work/resumed2" > "$work/resumed2.log" 2>&1
+grep "^resumed from" "$work/resumed2.log"
+cmp "$work/whole/profile.csv" "$work/resumed2/profile.csv" || { echo "resumed from the periodic checkpoint, the profile differs"; exit 1; }
 echo "interrupted at $(grep -o 'step [0-9]*, t = [0-9.e-]* s' "$work/first.log" | tail -1), resumed to the uninterrupted end state"

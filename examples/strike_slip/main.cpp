@@ -6,13 +6,14 @@
 //
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE]
-//               [--dt-fraction 0.2] [--beam-every N] [--resume CHECKPOINT]
+//               [--dt-fraction 0.2] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
 //               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--full]
 //
 // --check-error runs the scene again on the same packing at half the step with the pipe stepped
 // every DEM step (the reference of bench/coupled_accuracy.sh) and prints the key numbers' relative
 // differences: this run's error estimate for its step and subcycling.
 //
+// --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time (replacing it).
 // SIGINT or SIGTERM (Ctrl-C) stops the run at the end of a step: the outputs so far and
 // <out>/checkpoint.bin are written and the program exits with 128 + the signal's number.
 // --resume continues from such a checkpoint, with the same scene options and packing (the state
@@ -56,7 +57,7 @@ using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search
 
 struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
-  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
+  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2, checkpoint_every_s = 0.0;
   int beam_every = 0;
   std::string packing, resume, out = "out/strike_slip";
   bool check = false, check_error = false;
@@ -201,8 +202,10 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   coupling::NodeHistory nodes(o.out + "/node_force_displacement.csv", {elements / 2 - 2, elements / 2 - 1, elements / 2 + 1, elements / 2 + 2});
   StrainPeaks peak, at_end, middle;  // over the run; at the full slip; at the full slip within L/4 of the fault
   std::vector<std::array<double, 2>> force_curve;  // slip, largest node force
-  int profile = 1;
-  double next_frame = 0;
+  int profile = 1;  // the next quarter of the slip whose particle loads are written
+  while (profile <= 4 && sim.ground_amount_m() >= 0.25 * profile * o.slip_m) ++profile;
+  // from the current time: a resumed run goes on with the frames and checkpoints it would have had
+  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9), next_checkpoint = sim.time_s() + o.checkpoint_every_s;
   auto observe = [&](const Sim& s) {
     const auto p = strain_peaks(s.pipe(), x_f, o.length_m);
     at_end = p;
@@ -217,6 +220,10 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
     if (profile <= 4 && slip >= 0.25 * profile * o.slip_m - 1e-9) {
       coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
       ++profile;
+    }
+    if (o.checkpoint_every_s > 0 && s.time_s() >= next_checkpoint) {
+      s.save_checkpoint(o.out + "/checkpoint.bin");
+      next_checkpoint += o.checkpoint_every_s;
     }
     if (s.time_s() >= next_frame) {
       vtk.write(s.soil.particles, s.time_s());
@@ -316,6 +323,7 @@ int main(int argc, char** argv) {
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--resume") o.resume = args.value();
+      else if (key == "--checkpoint-every") o.checkpoint_every_s = args.number();
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
@@ -323,12 +331,13 @@ int main(int argc, char** argv) {
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, "
-                                         "--dt-fraction, --beam-every, --resume, --out, --threads, --check, --check-error, --full");
+                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
     check::non_negative("--rolling-alpha", o.rolling_alpha);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::non_negative("--checkpoint-every", o.checkpoint_every_s);
     check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::in_range("--grain-d", o.grain_d_m, 0.002, 0.05, "[0.002, 0.05] m");
     if (!(o.height_m > pipe_d + 4 * o.grain_d_m)) throw input_error("--height", o.height_m, "> D + 4 grain diameters (the pipe buried)");

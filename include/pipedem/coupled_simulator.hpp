@@ -194,15 +194,16 @@ class Simulator {
   /// counters; the ground movement follows from the time) to `path`, under a temporary name renamed
   /// when complete. A scene built by the same code and given to load_checkpoint() continues the run
   /// bit for bit.
-  void save_checkpoint(const std::filesystem::path& path) {
-    if (!prepared_) prepare();
+  /// An observer may call it (it only reads), for checkpoints at chosen intervals.
+  void save_checkpoint(const std::filesystem::path& path) const {
+    if (!prepared_) throw input_error("checkpoint", path.string(), "a prepared simulator (call prepare() or step() first)");
     io::AtomicFile f(path);
     auto& o = f.stream();
     o << checkpoint_magic << '\n';
     io::StateWriter w(o);
     std::string signature = checkpoint_signature();
     w(signature);
-    state(w);
+    const_cast<Simulator*>(this)->state(w);  // state() lists the members for both directions; the writer only reads them
     f.commit();
   }
   /// \brief Reads a checkpoint of save_checkpoint() into this simulator, which must be built from the
