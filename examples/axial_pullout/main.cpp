@@ -9,7 +9,12 @@
 //                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--wall-friction 35]
 //                 [--porosity 0.41]
 //                 [--preparation expansion|deposition]
-//                 [--packing FILE] [--out out/axial_pullout] [--threads N] [--check] [--full]
+//                 [--packing FILE] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
+//                 [--threads N] [--check] [--check-error] [--full]
+//
+// --check-error pulls again on the same packing at half the step with the pipe stepped every DEM
+// step and prints the key numbers' relative differences (this run's error estimate for its
+// resolution).
 //
 // --full is the paper's chamber cross-section, 2.5 m wide, 0.7 m of bedding below the springline and
 // 1.15 m of cover, a 1 m periodic slice, grains 2.3-3.6 cm (Fraser River sand scaled by 90-140,
@@ -21,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -48,8 +54,10 @@ constexpr double asce_phi = 44.0, asce_delta = 36.0;
 struct Options {
   double length_m = 0.3, width_m = 1.4, bedding_m = 0.45, cover_m = 1.15, pull_m = 0.06;
   double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41, wall_friction_deg = phi_micro;
+  double dt_fraction = 0.2;  ///< the step as a fraction of the estimated stable limit
+  int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
-  bool check = false;
+  bool check = false, check_error = false;
 };
 
 /// wall_friction_deg: 0 while the packing is built (smooth chamber walls, paper 004); during the pull
@@ -83,7 +91,7 @@ void add_pipe(S& sim, const Options& o, double friction_deg) {
   // staggered coupling pumps energy into the undamped pipe and the soil around it never comes to
   // rest (measured: unbalanced force growing from 2 to 46 times the weight in 0.25 s); a rigid pull
   // is not damped by it
-  sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, 0, false});
+  sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, o.beam_every, false});
 }
 
 /// The packing around the pipe held still, saved to out/packing.txt. "expansion" (paper 004): a
@@ -188,6 +196,108 @@ std::array<double, 16> radial_pressure(const S& sim, const Options& o) {
   return p;
 }
 
+/// What one pull gives: the peak of F'_A, where it was, the post-peak mean and the ASCE value.
+struct RunResult {
+  double peak = 0, peak_at_m = 0, post_peak = 0, asce = 0;
+};
+
+/// The pull on a packing: set-up, the pull with its observers and outputs, the key numbers.
+RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::steady_clock::time_point t0) {
+  Soil soil = make_soil(o, o.wall_friction_deg);
+  soil.particles = packing.particles;
+  soil.time_step.recommended_fraction = o.dt_fraction;  // the pull's step (the packing keeps its own)
+  const double start_s = 0.05;  // settle with the pipe's friction on before the pull
+  Sim sim(soil);
+  sim.set_ground(ground::AxialMovement{ground::Ramp{pull_speed, o.pull_m, start_s}}, packing.lo_m, packing.hi_m, 0b011100);
+  add_pipe(sim, o, o.interface_friction_deg);
+  sim.prepare();
+  // the surface and the bulk unit weight of the settled soil give H and gamma of F'_A
+  const auto& p = sim.soil.particles;
+  const double top = dem::surface_height_m(p, 0, o.length_m, -0.5 * o.width_m, 0.5 * o.width_m, 0.95);
+  double mass = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) mass += p.mass_kg[static_cast<Eigen::Index>(i)];
+  const double gamma = mass * 9.81 / (o.length_m * o.width_m * top - pi / 4 * pipe_d * pipe_d * o.length_m);
+  const double depth = top - o.bedding_m, norm = gamma * depth * pi * pipe_d * o.length_m;
+  const double k0 = 1.0 - std::sin(asce_phi * pi / 180.0);
+  const double asce = (1.0 + k0) / 2.0 * std::tan(asce_delta * pi / 180.0);  // eq. 1 over gamma H pi D L
+  std::printf("soil: %zu grains, unit weight %.0f N/m^3 (paper: 16,000), H %.3f m to the springline (H/D %.2f), dt %.3g s, pipe every %d steps\n",
+              p.size(), gamma, depth, depth / pipe_d, sim.soil.dt_s(), sim.beam_every());
+
+  io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts", "soil_mean_axial_velocity_mps"});
+  io::VtkSeries vtk(o.out, "axial_pullout");
+  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+  double peak = 0, peak_at = 0, next_frame = 0;
+  std::vector<std::array<double, 2>> curve;  // pipe displacement, F'_A
+  std::array<double, 16> at_rest{}, at_peak{};
+  auto axial_force = [&](const Sim& s) {
+    double f = 0;
+    const auto& l = s.pipe_loads();
+    for (Eigen::Index k = 0; k < l.size() / 6; ++k) f -= l[6 * k];  // the soil's resistance, against the pull
+    return f;
+  };
+  auto observe = [&](const Sim& s) {
+    const double f = axial_force(s), fa = f / norm, u = s.ground_amount_m();
+    // the soil's mean axial velocity: near the pull speed, the slice rides with the pipe
+    const double v_soil = s.soil.particles.velocity_mps.row(0).mean();
+    series.add({s.time_s(), u, f, fa, static_cast<double>(s.pipe_contacts().touching()), v_soil});
+    curve.push_back({u, fa});
+    if (s.time_s() < start_s) at_rest = radial_pressure(s, o);
+    if (u > 0 && fa > peak) {
+      peak = fa, peak_at = u;
+      at_peak = radial_pressure(s, o);
+    }
+    if (s.time_s() >= next_frame) {
+      vtk.write(s.soil.particles, s.time_s());
+      pipe_vtk.write(s.pipe(), s.time_s());
+      series.write();
+      next_frame += 0.1;
+    }
+  };
+  const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
+  sim.run_until(start_s + o.pull_m / pull_speed + 1e-9, observe, every, true);
+  series.write();
+  // post-peak: the mean over the last fifth of the pull
+  double post = 0;
+  int count = 0;
+  for (const auto& [u, fa] : curve)
+    if (u > 0.8 * o.pull_m) post += fa, ++count;
+  post /= std::max(1, count);
+  io::CsvTable pressure(o.out + "/radial_pressure.csv", {"angle_deg", "at_rest_pa", "at_peak_pa"});
+  double mean_rest = 0, mean_peak = 0;
+  for (std::size_t k = 0; k < 16; ++k) {
+    pressure.add({22.5 * static_cast<double>(k), at_rest[k], at_peak[k]});
+    mean_rest += at_rest[k] / 16, mean_peak += at_peak[k] / 16;
+  }
+  pressure.write();
+  // back-calculated K: F_A = gamma H pi D L (1 + K)/2 tan(delta) with the pipe's friction delta
+  // (paper 004 eq. 1 with delta 36 deg, as the paper does); from the mean normal stress sigma:
+  // sigma = gamma H (1 + K)/2 (the paper: 23 kPa at gamma H 17.9 kPa gives K 1.6)
+  const double tan_d = std::tan(asce_delta * pi / 180.0);
+  const double k_peak = 2.0 * peak / tan_d - 1.0, k_mean = 2.0 * mean_peak / (gamma * depth) - 1.0;
+  auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
+  std::printf("\n%-34s %10s %10s %8s\n", "", "pipedem", "paper", "diff %");
+  std::printf("%-34s %10.3f %10.3f %8.1f\n", "peak F'_A", peak, 1.0, rel(peak, 1.0));
+  std::printf("%-34s %10.1f %10s %8s\n", "displacement at the peak, mm", 1e3 * peak_at, "9-12", "");
+  std::printf("%-34s %10.3f %10.3f %8.1f\n", "post-peak F'_A (last fifth)", post, 0.89, rel(post, 0.89));
+  std::printf("%-34s %10.3f %10.3f %8s\n", "ASCE 1984 (K0, delta 36 deg)", asce, 0.474, "");
+  std::printf("%-34s %10.2f %10.2f %8.1f\n", "K matching the peak", k_peak, 1.8, rel(k_peak, 1.8));
+  std::printf("%-34s %10.2f %10.2f %8.1f\n", "K from the mean normal stress", k_mean, 1.6, rel(k_mean, 1.6));
+  std::printf("%-34s %10.0f %10s\n", "mean radial pressure at rest, Pa", mean_rest, "");
+  std::printf("%-34s %10.0f %10s\n", "mean radial pressure at peak, Pa", mean_peak, "");
+  std::printf("(the band for the reference resolution: peak F'_A within 0.75-1.25; the pull here ends at %.0f mm)\n", 1e3 * o.pull_m);
+  const std::string plot =
+      "set terminal pngcairo size 1200,550\nset output 'axial_pullout.png'\nset datafile separator ','\nset multiplot layout 1,2\n"
+      "set title 'paper 004 fig. 11: normalized axial force'\nset xlabel 'pipe displacement [mm]'\nset ylabel \"F'_A\"\nset grid\n"
+      "plot 'pullout.csv' using ($2*1000):4 with lines lw 2 title 'pipedem', " + std::to_string(asce) +
+      " with lines dt 2 title 'ASCE 1984', 1.0 with lines dt 3 title 'paper DEM peak'\n"
+      "set title 'paper 004 fig. 13: radial pressure on the pipe'\nset xlabel 'angle from the +y springline [deg] (90 crown, 270 invert)'\n"
+      "set ylabel 'pressure [Pa]'\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
+      "unset multiplot\n";
+  if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
+  std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return {peak, peak_at, post, asce};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,14 +320,21 @@ int main(int argc, char** argv) {
       else if (key == "--preparation") o.preparation = args.value();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--out") o.out = args.value();
-      else if (key == "--threads") args.threads(); else if (key == "--check") o.check = true;
+      else if (key == "--dt-fraction") o.dt_fraction = args.number();
+      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--threads") args.threads();
+      else if (key == "--check") o.check = true;
+      else if (key == "--check-error") o.check_error = true;
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
       } else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
-                                         "--porosity, --wall-friction, --preparation, --packing, --out, --threads, --check, --full");
+                                         "--porosity, --wall-friction, --preparation, --packing, --dt-fraction, --beam-every, --out, --threads, "
+                                         "--check, --check-error, --full");
     }
     check::positive("--pull", o.pull_m);
+    check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::in_range("--porosity", o.porosity, 0.3, 0.6, "[0.3, 0.6]");
     if (o.preparation != "expansion" && o.preparation != "deposition") throw input_error("--preparation", o.preparation, "expansion or deposition");
     check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");
@@ -233,99 +350,28 @@ int main(int argc, char** argv) {
                 1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, eta_r, damping, o.interface_friction_deg);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    Soil soil = make_soil(o, o.wall_friction_deg);
-    soil.particles = packing.particles;
-    const double start_s = 0.05;  // settle with the pipe's friction on before the pull
-    Sim sim(soil);
-    sim.set_ground(ground::AxialMovement{ground::Ramp{pull_speed, o.pull_m, start_s}}, packing.lo_m, packing.hi_m, 0b011100);
-    add_pipe(sim, o, o.interface_friction_deg);
-    sim.prepare();
-    // the surface and the bulk unit weight of the settled soil give H and gamma of F'_A
-    const auto& p = sim.soil.particles;
-    const double top = dem::surface_height_m(p, 0, o.length_m, -0.5 * o.width_m, 0.5 * o.width_m, 0.95);
-    double mass = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) mass += p.mass_kg[static_cast<Eigen::Index>(i)];
-    const double gamma = mass * 9.81 / (o.length_m * o.width_m * top - pi / 4 * pipe_d * pipe_d * o.length_m);
-    const double depth = top - o.bedding_m, norm = gamma * depth * pi * pipe_d * o.length_m;
-    const double k0 = 1.0 - std::sin(asce_phi * pi / 180.0);
-    const double asce = (1.0 + k0) / 2.0 * std::tan(asce_delta * pi / 180.0);  // eq. 1 over gamma H pi D L
-    std::printf("soil: %zu grains, unit weight %.0f N/m^3 (paper: 16,000), H %.3f m to the springline (H/D %.2f), dt %.3g s, pipe every %d steps\n",
-                p.size(), gamma, depth, depth / pipe_d, sim.soil.dt_s(), sim.beam_every());
-
-    io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts", "soil_mean_axial_velocity_mps"});
-    io::VtkSeries vtk(o.out, "axial_pullout");
-    io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-    double peak = 0, peak_at = 0, next_frame = 0;
-    std::vector<std::array<double, 2>> curve;  // pipe displacement, F'_A
-    std::array<double, 16> at_rest{}, at_peak{};
-    auto axial_force = [&](const Sim& s) {
-      double f = 0;
-      const auto& l = s.pipe_loads();
-      for (Eigen::Index k = 0; k < l.size() / 6; ++k) f -= l[6 * k];  // the soil's resistance, against the pull
-      return f;
-    };
-    auto observe = [&](const Sim& s) {
-      const double f = axial_force(s), fa = f / norm, u = s.ground_amount_m();
-      // the soil's mean axial velocity: near the pull speed, the slice rides with the pipe
-      const double v_soil = s.soil.particles.velocity_mps.row(0).mean();
-      series.add({s.time_s(), u, f, fa, static_cast<double>(s.pipe_contacts().touching()), v_soil});
-      curve.push_back({u, fa});
-      if (s.time_s() < start_s) at_rest = radial_pressure(s, o);
-      if (u > 0 && fa > peak) {
-        peak = fa, peak_at = u;
-        at_peak = radial_pressure(s, o);
-      }
-      if (s.time_s() >= next_frame) {
-        vtk.write(s.soil.particles, s.time_s());
-        pipe_vtk.write(s.pipe(), s.time_s());
-        series.write();
-        next_frame += 0.1;
-      }
-    };
-    const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
-    sim.run_until(start_s + o.pull_m / pull_speed + 1e-9, observe, every, true);
-    series.write();
-    // post-peak: the mean over the last fifth of the pull
-    double post = 0;
-    int count = 0;
-    for (const auto& [u, fa] : curve)
-      if (u > 0.8 * o.pull_m) post += fa, ++count;
-    post /= std::max(1, count);
-    io::CsvTable pressure(o.out + "/radial_pressure.csv", {"angle_deg", "at_rest_pa", "at_peak_pa"});
-    double mean_rest = 0, mean_peak = 0;
-    for (std::size_t k = 0; k < 16; ++k) {
-      pressure.add({22.5 * static_cast<double>(k), at_rest[k], at_peak[k]});
-      mean_rest += at_rest[k] / 16, mean_peak += at_peak[k] / 16;
+    const auto result = run_scene(o, packing, t0);
+    if (o.check_error) {
+      // half the step, the pipe every step, the same packing (as strike_slip --check-error)
+      Options fine = o;
+      fine.dt_fraction = 0.5 * o.dt_fraction;
+      fine.beam_every = 1;
+      fine.out = o.out + "/check_error";
+      std::filesystem::create_directories(fine.out);
+      std::printf("\n--check-error: the same packing at %.3g of the stable limit with the pipe every step (into %s)\n", fine.dt_fraction,
+                  fine.out.c_str());
+      const auto ref = run_scene(fine, packing, std::chrono::steady_clock::now());
+      auto diff = [](double a, double b) { return 100.0 * std::abs(a / b - 1.0); };
+      std::printf("\nerror estimate against the finer run:\n%-34s %10s %10s %8s\n", "", "this run", "finer run", "diff %");
+      std::printf("%-34s %10.4f %10.4f %8.2f\n", "peak F'_A", result.peak, ref.peak, diff(result.peak, ref.peak));
+      std::printf("%-34s %10.1f %10.1f %8.2f\n", "displacement at the peak, mm", 1e3 * result.peak_at_m, 1e3 * ref.peak_at_m,
+                  diff(result.peak_at_m, ref.peak_at_m));
+      std::printf("%-34s %10.4f %10.4f %8.2f\n", "post-peak F'_A (last fifth)", result.post_peak, ref.post_peak,
+                  diff(result.post_peak, ref.post_peak));
+      std::printf("(the packing is the same: the error of the step and the subcycling, not of the grain size)\n");
     }
-    pressure.write();
-    // back-calculated K: F_A = gamma H pi D L (1 + K)/2 tan(delta) with the pipe's friction delta
-    // (paper 004 eq. 1 with delta 36 deg, as the paper does); from the mean normal stress sigma:
-    // sigma = gamma H (1 + K)/2 (the paper: 23 kPa at gamma H 17.9 kPa gives K 1.6)
-    const double tan_d = std::tan(asce_delta * pi / 180.0);
-    const double k_peak = 2.0 * peak / tan_d - 1.0, k_mean = 2.0 * mean_peak / (gamma * depth) - 1.0;
-    auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
-    std::printf("\n%-34s %10s %10s %8s\n", "", "pipedem", "paper", "diff %");
-    std::printf("%-34s %10.3f %10.3f %8.1f\n", "peak F'_A", peak, 1.0, rel(peak, 1.0));
-    std::printf("%-34s %10.1f %10s %8s\n", "displacement at the peak, mm", 1e3 * peak_at, "9-12", "");
-    std::printf("%-34s %10.3f %10.3f %8.1f\n", "post-peak F'_A (last fifth)", post, 0.89, rel(post, 0.89));
-    std::printf("%-34s %10.3f %10.3f %8s\n", "ASCE 1984 (K0, delta 36 deg)", asce, 0.474, "");
-    std::printf("%-34s %10.2f %10.2f %8.1f\n", "K matching the peak", k_peak, 1.8, rel(k_peak, 1.8));
-    std::printf("%-34s %10.2f %10.2f %8.1f\n", "K from the mean normal stress", k_mean, 1.6, rel(k_mean, 1.6));
-    std::printf("%-34s %10.0f %10s\n", "mean radial pressure at rest, Pa", mean_rest, "");
-    std::printf("%-34s %10.0f %10s\n", "mean radial pressure at peak, Pa", mean_peak, "");
-    std::printf("(the band for the reference resolution: peak F'_A within 0.75-1.25; the pull here ends at %.0f mm)\n", 1e3 * o.pull_m);
-    const std::string plot =
-        "set terminal pngcairo size 1200,550\nset output 'axial_pullout.png'\nset datafile separator ','\nset multiplot layout 1,2\n"
-        "set title 'paper 004 fig. 11: normalized axial force'\nset xlabel 'pipe displacement [mm]'\nset ylabel \"F'_A\"\nset grid\n"
-        "plot 'pullout.csv' using ($2*1000):4 with lines lw 2 title 'pipedem', " + std::to_string(asce) +
-        " with lines dt 2 title 'ASCE 1984', 1.0 with lines dt 3 title 'paper DEM peak'\n"
-        "set title 'paper 004 fig. 13: radial pressure on the pipe'\nset xlabel 'angle from the +y springline [deg] (90 crown, 270 invert)'\n"
-        "set ylabel 'pressure [Pa]'\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
-        "unset multiplot\n";
-    if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
-    std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (o.check && !(peak > 1.1 * asce)) {
-      std::fprintf(stderr, "check failed: peak F'_A %.3f is not 10 %% above the ASCE value %.3f\n", peak, asce);
+    if (o.check && !(result.peak > 1.1 * result.asce)) {
+      std::fprintf(stderr, "check failed: peak F'_A %.3f is not 10 %% above the ASCE value %.3f\n", result.peak, result.asce);
       return 2;
     }
     return 0;
