@@ -24,7 +24,9 @@ def entries(path):
         args = rest.split(",", 1)
         allowed = literal.findall(args[1]) if len(args) > 1 else []
         if allowed:
-            rule = re.sub(r"\s+", " ", "".join(allowed))
+            # a message built from pieces: the computed parts shown as "..."
+            joiner = "..." if re.search(r'"\s*\+|\+\s*"', args[1]) else ""
+            rule = re.sub(r"\s+", " ", joiner.join(allowed))
         elif "str()" in args[-1]:
             rule = "<= the stable limit, computed at set-up (the message gives it)"
         else:
