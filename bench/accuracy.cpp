@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "../tests/support/beam_modes.hpp"
 #include "../tests/support/collision.hpp"
 
 using namespace pipedem;
@@ -170,23 +171,10 @@ std::vector<Point> hertz_sweep(const std::vector<double>& divisions) {
 const beam::AnnularSection pipe000 = beam::AnnularSection::from_diameters(0.1778, 0.1690);  // paper 000
 const beam::LinearElastic steel{2.0e11, 0.3, 7850.0};                                       // density 7850 kg/m^3: not in the paper
 
-/// Bending frequencies in the x-z plane of a cantilever of n elements (the w
-/// and theta_y DOFs of the free nodes), rad/s, ascending.
+/// Bending frequencies in the x-z plane of a cantilever of n elements, rad/s, ascending.
 Eigen::VectorXd cantilever_frequencies(int n, double length_m) {
-  auto m = beam::Model::straight(Vec3::Zero(), Vec3(length_m, 0, 0), n, pipe000, steel);
-  const Eigen::MatrixXd k = Eigen::MatrixXd(m.stiffness()), mm = Eigen::MatrixXd(m.mass(beam::MassMatrix::consistent));
-  std::vector<Eigen::Index> d;
-  for (index_t node = 1; node < m.nodes(); ++node)
-    for (int dof : {2, 4}) d.push_back(static_cast<Eigen::Index>(beam::Model::dof(node, dof)));
-  const auto size = static_cast<Eigen::Index>(d.size());
-  Eigen::MatrixXd kp(size, size), mp(size, size);
-  for (Eigen::Index a = 0; a < size; ++a)
-    for (Eigen::Index b = 0; b < size; ++b) {
-      kp(a, b) = k(d[a], d[b]);
-      mp(a, b) = mm(d[a], d[b]);
-    }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(kp, mp, Eigen::EigenvaluesOnly);
-  return es.eigenvalues().cwiseSqrt();
+  return test::planar_cantilever_frequencies(beam::Model::straight(Vec3::Zero(), Vec3(length_m, 0, 0), n, pipe000, steel),
+                                             beam::MassMatrix::consistent);
 }
 
 std::vector<Point> frequency_sweep(const std::vector<int>& counts) {

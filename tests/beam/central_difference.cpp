@@ -6,6 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <pipedem/beam.hpp>
 
+#include "../support/beam_modes.hpp"
+
 namespace central_difference_test {
 using namespace pipedem;
 using namespace pipedem::beam;
@@ -28,16 +30,7 @@ Setup paper000_pipe(int n = 100) {
   // independent: the dense generalised eigenproblem of the free DOFs
   std::vector<Eigen::Index> free;
   for (Eigen::Index g = 6; g < static_cast<Eigen::Index>(s.m.dofs()) - 6; ++g) free.push_back(g);
-  const auto nf = static_cast<Eigen::Index>(free.size());
-  const Eigen::MatrixXd kd = Eigen::MatrixXd(s.k), md = Eigen::MatrixXd(s.mass);
-  Eigen::MatrixXd kf(nf, nf), mf(nf, nf);
-  for (Eigen::Index a = 0; a < nf; ++a)
-    for (Eigen::Index b = 0; b < nf; ++b) {
-      kf(a, b) = kd(free[a], free[b]);
-      mf(a, b) = md(free[a], free[b]);
-    }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(kf, mf, Eigen::EigenvaluesOnly);
-  s.omega_max = std::sqrt(es.eigenvalues().maxCoeff());
+  s.omega_max = test::frequencies_over(s.k, s.mass, free).maxCoeff();
   return s;
 }
 

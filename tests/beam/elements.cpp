@@ -5,6 +5,8 @@
 #include <Eigen/Eigenvalues>
 #include <pipedem/beam.hpp>
 
+#include "../support/beam_modes.hpp"
+
 namespace beam_test {
 using namespace pipedem;
 using namespace pipedem::beam;
@@ -78,25 +80,9 @@ TEST_CASE("the pipe's mass is rho A L in every direction, consistent and lumped"
   }
 }
 
-// Bending frequencies in the x-z plane of a cantilever of n elements: the (u_z, theta_y) DOFs.
+// Bending frequencies in the x-z plane of a 3 m cantilever of n elements: the (u_z, theta_y) DOFs.
 Eigen::VectorXd planar_frequencies(int n, MassMatrix kind) {
-  const double l = 3.0;
-  auto m = Model::straight(Vec3::Zero(), Vec3(l, 0, 0), n, pipe000, steel);
-  const Eigen::MatrixXd k = Eigen::MatrixXd(m.stiffness()), mm = Eigen::MatrixXd(m.mass(kind));
-  std::vector<Eigen::Index> d;
-  for (index_t node = 1; node < m.nodes(); ++node) {
-    d.push_back(Model::dof(node, 2));
-    d.push_back(Model::dof(node, 4));
-  }
-  const auto s = static_cast<Eigen::Index>(d.size());
-  Eigen::MatrixXd kp(s, s), mp(s, s);
-  for (Eigen::Index a = 0; a < s; ++a)
-    for (Eigen::Index b = 0; b < s; ++b) {
-      kp(a, b) = k(d[a], d[b]);
-      mp(a, b) = mm(d[a], d[b]);
-    }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(kp, mp);
-  return es.eigenvalues().cwiseSqrt();
+  return test::planar_cantilever_frequencies(Model::straight(Vec3::Zero(), Vec3(3.0, 0, 0), n, pipe000, steel), kind);
 }
 
 TEST_CASE("cantilever bending frequencies: within 0.5 % at 20 elements, fourth-order convergence") {
