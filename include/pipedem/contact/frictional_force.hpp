@@ -22,7 +22,18 @@ struct ForceResult {
   double normal_n;     ///< signed normal force (positive pushes apart) [N]
   bool bond_broken;    ///< the bond failed in this evaluation
   bool sliding;        ///< the Coulomb slider is active
+  // Set only by frictional_force<true> (an energy-tracking soil):
+  Vec3 dashpot_n;      ///< the dashpot part of force_on_i_n: total minus the springs' kn delta n - kt s [N]
+  double stored_j;     ///< energy in the normal and tangential springs after this evaluation [J]
+  double slip_j;       ///< tangential spring energy the Coulomb slider released in this evaluation [J]
 };
+
+/// \brief Energy in a normal spring F = kn delta whose tangent is kn_tangent: for a power law
+/// F = K delta^p the integral is F delta / (p + 1), and p = kn_tangent / kn (1/2 kn delta^2 linear,
+/// 2/5 kn delta^2 Hertz).
+PIPEDEM_INLINE double normal_spring_energy_j(const Coefficients& k, double overlap_m) {
+  return overlap_m > 0.0 ? k.kn * k.kn * overlap_m * overlap_m / (k.kn + k.kn_tangent) : 0.0;
+}
 
 /// \brief Rotate a history vector onto the plane normal to n (the contact plane turns with the
 /// bodies). The normal part is removed; the length is restored (Luding 2008) when the plane turned
@@ -42,6 +53,9 @@ PIPEDEM_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
 /// \brief Forces of one contact. `spring_m` is the tangential spring elongation (history),
 /// updated in place. `min_normal_n` is 0 for "no tension" (the contact ends when the force
 /// reaches zero) or -inf (ends at zero overlap; a tensile damping force is allowed).
+/// With TrackEnergy the result also splits the force into springs and dashpots and reports the
+/// springs' energy and what the slider released (no cohesion: a bond's energy is not tracked).
+template <bool TrackEnergy = false>
 PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c,
                                     Vec3& spring_m, double dt_s, BondLimits bond) {
   ForceResult r;
@@ -70,11 +84,24 @@ PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_no
     }
     r.sliding = true;
     ft *= cap / std::sqrt(ft_sq);
+    [[maybe_unused]] const Vec3 trial_m = spring_m;
     // The spring keeps the elastic part of the limited force (Cundall and Strack 1979).
     spring_m = k.kt > 0.0 ? Vec3(-(ft + k.ct * vt) / k.kt) : Vec3::Zero();
+    // The slider's work: the spring force kt s times the slip s_trial - s (Yade's plastic
+    // dissipation, (F_trial - F) . F / kt; Smilauer et al. 2015). Not 1/2 kt (|s_trial|^2 - |s|^2):
+    // a trial step far past the cap (kt v dt >> mu F_n) was never applied as a force.
+    if constexpr (TrackEnergy) r.slip_j = k.kt * spring_m.dot(trial_m - spring_m);
+  } else if constexpr (TrackEnergy) {
+    r.slip_j = 0.0;
   }
   r.tangential_n = ft;
   r.force_on_i_n = fn * n + ft;
+  if constexpr (TrackEnergy) {
+    // total = springs + dashpots exactly, also at the slider (the spring keeps total + ct vt) and at
+    // the no-tension limit (the dashpot part is then -kn delta)
+    r.dashpot_n = r.force_on_i_n - (k.kn * c.overlap_m) * n + k.kt * spring_m;
+    r.stored_j = normal_spring_energy_j(k, c.overlap_m) + 0.5 * k.kt * spring_m.squaredNorm();
+  }
   return r;
 }
 

@@ -18,6 +18,7 @@
 #include "pipedem/core/conventions.hpp"
 #include "pipedem/core/errors.hpp"
 #include "pipedem/core/none.hpp"
+#include "pipedem/dem/energy_budget.hpp"
 #include "pipedem/dem/particle_set.hpp"
 #include "pipedem/integrate/concepts.hpp"
 #include "pipedem/integrate/critical_time_step.hpp"
@@ -44,6 +45,39 @@ template <int Slot>
 struct history_of<none, Slot> {
   using type = no_history<Slot>;
 };
+
+/// What an energy-tracking contact remembers: its shear springs' energy, released if it separates.
+struct ShearEnergy {
+  double tangential_j = 0.0, rolling_j = 0.0;
+};
+
+/// The work space of an energy-tracking soil (an empty member otherwise).
+struct EnergyScratch {
+  // per pair (particle-particle, then particle-wall): the dashpot parts of the force on i and of the
+  // torques (2 q on i, 2 q + 1 on j), the springs' energy, what the sliders released
+  Mat3X pair_dashpot_n, pair_dashpot_nm, wall_dashpot_n, wall_dashpot_nm;
+  VecX pair_stored_j, pair_slip_j, pair_rolling_slip_j, wall_stored_j, wall_slip_j, wall_rolling_slip_j;
+  // per particle: dashpot, external (add_forces) and integrator-removed force and torque of the last
+  // evaluation, whose work is still being summed; the velocities before the closing kick
+  Mat3X dashpot_n, dashpot_nm, external_n, external_nm, removed_n, removed_nm, half_velocity_mps, half_spin_radps;
+  EnergyBudget sums;  // the dissipated, work-in and initial parts; stored parts are computed on demand
+
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(dashpot_n, dashpot_nm, external_n, external_nm, removed_n, removed_nm, sums.dashpot_j, sums.friction_j, sums.rolling_j,
+       sums.damping_j, sums.wall_work_j, sums.external_work_j, sums.initial_j, sums.elastic_j);
+  }
+};
+template <bool Track>
+struct energy_of {
+  using type = no_history<2>;
+  using scratch = no_history<3>;
+};
+template <>
+struct energy_of<true> {
+  using type = ShearEnergy;
+  using scratch = EnergyScratch;
+};
 }  // namespace detail
 
 /// \brief How the time step is chosen and checked (REFERENCES.md, "Time steps").
@@ -60,20 +94,25 @@ struct TimeStepSettings {
 };
 
 /// \brief DEM soil composed from policies; `pipedem::none` in the Rolling, Cohesion or Periodic
-/// slot removes that physics at compile time.
+/// slot removes that physics at compile time; dem::TrackEnergy in the Energy slot adds the energy
+/// balance (energy()).
 ///
 /// Set the public members, add particles and walls, then call step() or run(): the first step
 /// validates everything (input_error names the field) and builds the contact list.
 /// One step: kick-drift, rebuild if some particle moved more than half the skin, pair forces into
 /// pair arrays in parallel, a per-particle gather in a fixed order, gravity, closing kick.
 template <contact::ContactLaw Law, class Rolling = none, integrate::Integrator Integrator = integrate::VelocityVerlet,
-          search::ContactSearch Search = search::VerletCells, class Cohesion = none, class Periodic = none>
-  requires contact::RollingResistance<Rolling> && contact::Cohesion<Cohesion>
+          search::ContactSearch Search = search::VerletCells, class Cohesion = none, class Periodic = none,
+          class Energy = none>
+  requires contact::RollingResistance<Rolling> && contact::Cohesion<Cohesion> &&
+           (is_none_v<Energy> || std::same_as<Energy, TrackEnergy>)
 class Soil {
  public:
   static constexpr bool has_rolling = !is_none_v<Rolling>;
   static constexpr bool has_cohesion = !is_none_v<Cohesion>;
   static constexpr bool has_periodic = !is_none_v<Periodic>;
+  static constexpr bool tracks_energy = !is_none_v<Energy>;
+  static_assert(!(tracks_energy && has_cohesion), "TrackEnergy does not yet account a bond's energy: use it without Cohesion");
   using law_type = Law;
   using rolling_type = Rolling;
   using integrator_type = Integrator;
@@ -86,6 +125,7 @@ class Soil {
     Vec3 spring_m = Vec3::Zero();  ///< tangential spring elongation
     [[no_unique_address]] typename detail::history_of<Rolling, 0>::type rolling{};
     [[no_unique_address]] typename detail::history_of<Cohesion, 1>::type bond{};
+    [[no_unique_address]] typename detail::energy_of<tracks_energy>::type energy{};
   };
   using contact_list_type = contact::ContactList<History>;
 
@@ -173,8 +213,16 @@ class Soil {
     prepared_size_ = particles.size();
     prepared_ = true;
     rebuild();
-    compute_forces();
+    if constexpr (tracks_energy) energy_.sums = EnergyBudget{};
+    compute_forces(0.5 * time_step.time_step_s);  // the first forces act in one half kick only
+    if constexpr (tracks_energy) energy_before_external();
     add_forces(particles);
+    if constexpr (tracks_energy) {
+      energy_after_external();
+      energy_.removed_n.setZero(3, static_cast<Eigen::Index>(particles.size()));
+      energy_.removed_nm.setZero(3, static_cast<Eigen::Index>(particles.size()));
+      energy_.sums.initial_j = particles.kinetic_energy_j() + energy_.sums.elastic_j + potential_energy_j();
+    }
   }
 
   /// \brief Advance one step.
@@ -187,7 +235,10 @@ class Soil {
   void step(AddForces&& add_forces) {
     if (!prepared_ || particles.size() != prepared_size_) prepare(add_forces);
     const double dt = time_step.time_step_s;
+    // the last evaluation's forces do their opening half kick v^n -> v^{n+1/2}: work F . (v^n + v^{n+1/2}) dt / 4
+    if constexpr (tracks_energy) energy_kick_work(particles.velocity_mps, particles.spin_radps, 0.25 * dt);
     integrator.first_half(particles, dt);
+    if constexpr (tracks_energy) energy_kick_work(particles.velocity_mps, particles.spin_radps, 0.25 * dt);
     for (std::size_t w = 0; w < walls.size(); ++w) {
       walls[w].point_m += dt * walls[w].velocity_mps;
       wall_travel_m_ = std::max(wall_travel_m_, (walls[w].point_m - wall_reference_[w]).norm());
@@ -195,9 +246,43 @@ class Soil {
     ++steps_;
     time_s_ += dt;
     if (needs_rebuild()) rebuild();
-    compute_forces();
+    compute_forces(dt);
+    if constexpr (tracks_energy) energy_before_external();
     add_forces(particles);
+    if constexpr (tracks_energy) {
+      energy_after_external();
+      energy_.removed_n = particles.force_n;  // what the integrator may change (local damping)
+      energy_.removed_nm = particles.torque_nm;
+      energy_.half_velocity_mps = particles.velocity_mps;
+      energy_.half_spin_radps = particles.spin_radps;
+    }
     integrator.second_half(particles, dt);
+    if constexpr (tracks_energy) {
+      energy_.removed_n -= particles.force_n;
+      energy_.removed_nm -= particles.torque_nm;
+      // the closing half kick v^{n-1/2} -> v^n
+      energy_kick_work(energy_.half_velocity_mps, energy_.half_spin_radps, 0.25 * dt);
+      energy_kick_work(particles.velocity_mps, particles.spin_radps, 0.25 * dt);
+    }
+  }
+
+  /// \brief The energy account now (docs/dem.md, "Energy balance"): stored energies computed from
+  /// the current state, dissipation and work summed step by step since prepare().
+  EnergyBudget energy() const
+    requires tracks_energy
+  {
+    EnergyBudget e = energy_.sums;
+    e.kinetic_j = particles.kinetic_energy_j();
+    e.elastic_j = energy_.sums.elastic_j;
+    e.potential_j = potential_energy_j();
+    return e;
+  }
+
+  /// Gravitational energy -sum m g . x [J], zero with every particle at the origin.
+  double potential_energy_j() const {
+    double e = 0.0;
+    for (index_t i = 0; i < particles.size(); ++i) e -= particles.mass_kg[i] * gravity_mps2.dot(particles.position_m.col(i));
+    return e;
   }
 
   /// Advance n steps.
@@ -240,6 +325,7 @@ class Soil {
   void state(Archive& ar) {
     ar(particles, walls, time_step.time_step_s, steps_, rebuilds_, time_s_, setup_limit_s_, wall_travel_m_, inv_mass_, reference_,
        wall_reference_, pp_, wp_, candidates_, index_of_id_);
+    if constexpr (tracks_energy) ar(energy_);
     prepared_size_ = particles.size();
     // the per-pair scratch follows the lists read (a restored list need not have the size of the
     // scene's first one)
@@ -537,6 +623,10 @@ class Soil {
   struct Response {
     contact::ForceResult force;
     Vec3 rolling_moment_nm;  ///< on body i (zero without rolling resistance)
+    // energy tracking only: the rolling dashpot's part of the moment, the rolling spring's energy
+    // and what the rolling slider released
+    Vec3 rolling_dashpot_nm;
+    double rolling_stored_j, rolling_slip_j;
   };
 
   /// \brief The response of one contact under law `l`: bonds form (on new contacts, if asked),
@@ -548,10 +638,30 @@ class Soil {
       if (!h.bond.bonded && !h.bond.broken && cohesion.bond_new_contacts && c.overlap_m > 0.0) h.bond.bonded = true;
       bond = cohesion.limits(c, h.bond);
     }
-    Response out{contact::frictional_force(k, min_fn, c, h.spring_m, dt, bond), Vec3::Zero()};
+    Response out;
+    out.force = contact::frictional_force<tracks_energy>(k, min_fn, c, h.spring_m, dt, bond);
+    out.rolling_moment_nm.setZero();
     if constexpr (has_cohesion)
       if (out.force.bond_broken) h.bond = {false, true};
-    if constexpr (has_rolling) out.rolling_moment_nm = rolling.moment(c, k, out.force.normal_n, h.rolling, dt);
+    if constexpr (tracks_energy && has_rolling) {
+      static_assert(requires { h.rolling.angle_rad; }, "TrackEnergy needs a rolling history with the spring's angle_rad");
+      // the trial angle, as the rolling kernel forms it, for what its slider releases
+      const Vec3 w = c.spin_radps - c.spin_radps.dot(c.normal) * c.normal;
+      Vec3 trial = h.rolling.angle_rad;
+      contact::rotate_onto_plane(trial, c.normal);
+      trial += w * dt;
+      out.rolling_moment_nm = rolling.moment(c, k, out.force.normal_n, h.rolling, dt);
+      const double kr = rolling.stiffness(k, c.radius_i_m, c.radius_j_m);
+      out.rolling_dashpot_nm = out.rolling_moment_nm + kr * h.rolling.angle_rad;
+      out.rolling_stored_j = 0.5 * kr * h.rolling.angle_rad.squaredNorm();
+      out.rolling_slip_j = kr * h.rolling.angle_rad.dot(trial - h.rolling.angle_rad);  // as the tangential slider
+    } else if constexpr (has_rolling) {
+      out.rolling_moment_nm = rolling.moment(c, k, out.force.normal_n, h.rolling, dt);
+    } else if constexpr (tracks_energy) {
+      out.rolling_dashpot_nm.setZero();
+      out.rolling_stored_j = out.rolling_slip_j = 0.0;
+    }
+    if constexpr (tracks_energy) h.energy = {0.5 * k.kt * h.spring_m.squaredNorm(), out.rolling_stored_j};
     return out;
   }
 
@@ -570,6 +680,11 @@ class Soil {
       pair_force_.col(qi).setZero();
       pair_torque_.col(2 * qi).setZero();
       pair_torque_.col(2 * qi + 1).setZero();
+      if constexpr (tracks_energy) {
+        energy_.pair_dashpot_nm.col(2 * qi + 1).setZero();
+        energy_dropped(energy_.pair_dashpot_n, energy_.pair_dashpot_nm, energy_.pair_stored_j, energy_.pair_slip_j,
+                       energy_.pair_rolling_slip_j, qi, 2 * qi, h);
+      }
       h = History{};
       return;
     }
@@ -590,6 +705,26 @@ class Soil {
     pair_force_.col(qi) = r.force.force_on_i_n;
     pair_torque_.col(2 * qi) = ti;
     pair_torque_.col(2 * qi + 1) = tj;
+    if constexpr (tracks_energy) {
+      const Vec3 td = n.cross(r.force.dashpot_n);  // n x (dashpot force): its normal part drops out
+      energy_.pair_dashpot_n.col(qi) = r.force.dashpot_n;
+      energy_.pair_dashpot_nm.col(2 * qi) = -li * td + r.rolling_dashpot_nm;
+      energy_.pair_dashpot_nm.col(2 * qi + 1) = -lj * td - r.rolling_dashpot_nm;
+      energy_.pair_stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
+      energy_.pair_slip_j[qi] = r.force.slip_j;
+      energy_.pair_rolling_slip_j[qi] = r.rolling_slip_j;
+    }
+  }
+
+  /// An energy-tracking contact that ends: no dashpot, nothing stored; its shear springs' energy
+  /// is released (the model drops them).
+  PIPEDEM_INLINE void energy_dropped(Mat3X& dashpot_n, Mat3X& dashpot_nm, VecX& stored, VecX& slip, VecX& rolling_slip,
+                                     Eigen::Index q, Eigen::Index torque_col, const History& h) const {
+    dashpot_n.col(q).setZero();
+    dashpot_nm.col(torque_col).setZero();
+    stored[q] = 0.0;
+    slip[q] = h.energy.tangential_j;
+    rolling_slip[q] = h.energy.rolling_j;
   }
 
   /// One particle-wall pair.
@@ -605,6 +740,8 @@ class Soil {
     if (t.overlap_m <= 0.0 && !bonded) {
       wall_force_.col(qi).setZero();
       wall_torque_.col(qi).setZero();
+      if constexpr (tracks_energy) energy_dropped(energy_.wall_dashpot_n, energy_.wall_dashpot_nm, energy_.wall_stored_j,
+                                                  energy_.wall_slip_j, energy_.wall_rolling_slip_j, qi, qi, h);
       h = History{};
       return;
     }
@@ -618,10 +755,20 @@ class Soil {
     if constexpr (has_rolling) ti += r.rolling_moment_nm;
     wall_force_.col(qi) = r.force.force_on_i_n;
     wall_torque_.col(qi) = ti;
+    if constexpr (tracks_energy) {
+      energy_.wall_dashpot_n.col(qi) = r.force.dashpot_n;
+      energy_.wall_dashpot_nm.col(qi) = -li * t.normal.cross(r.force.dashpot_n) + r.rolling_dashpot_nm;
+      energy_.wall_stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
+      energy_.wall_slip_j[qi] = r.force.slip_j;
+      energy_.wall_rolling_slip_j[qi] = r.rolling_slip_j;
+    }
   }
 
-  void compute_forces() {
+  /// Contact forces of the current state; `wall_dt` is the time over which they act (for the work
+  /// of moving walls in an energy-tracking soil).
+  void compute_forces([[maybe_unused]] double wall_dt) {
     const double dt = time_step.time_step_s;
+    if constexpr (tracks_energy) energy_resize();
     const double min_fn = law.min_normal_force_n(), min_fn_wall = wall_law->min_normal_force_n();
     const auto np = static_cast<std::int64_t>(pp_.size());
     const auto nw = static_cast<std::int64_t>(wp_.size());
@@ -652,8 +799,110 @@ class Soil {
         }
         particles.force_n.col(i) = f;
         particles.torque_nm.col(i) = t;
+        if constexpr (tracks_energy) energy_gather(k);
       }
     }
+    if constexpr (tracks_energy) energy_tally(wall_dt);
+  }
+
+  /// Size the energy work space to the pair lists and the particles.
+  void energy_resize()
+    requires tracks_energy
+  {
+    auto& e = energy_;
+    const auto np = static_cast<Eigen::Index>(pp_.size()), nw = static_cast<Eigen::Index>(wp_.size());
+    const auto n = static_cast<Eigen::Index>(particles.size());
+    e.pair_dashpot_n.resize(3, np);
+    e.pair_dashpot_nm.resize(3, 2 * np);
+    e.wall_dashpot_n.resize(3, nw);
+    e.wall_dashpot_nm.resize(3, nw);
+    for (VecX* v : {&e.pair_stored_j, &e.pair_slip_j, &e.pair_rolling_slip_j}) v->resize(np);
+    for (VecX* v : {&e.wall_stored_j, &e.wall_slip_j, &e.wall_rolling_slip_j}) v->resize(nw);
+    e.dashpot_n.resize(3, n);
+    e.dashpot_nm.resize(3, n);
+  }
+
+  /// Particle k's dashpot force and torque, summed in the gather table's order.
+  PIPEDEM_INLINE void energy_gather(std::int64_t k)
+    requires tracks_energy
+  {
+    auto& e = energy_;
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::uint32_t g = pp_.gather_offsets[k]; g < pp_.gather_offsets[k + 1]; ++g) {
+      const std::uint32_t entry = pp_.gather_entries[g];
+      const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
+      f += sign * e.pair_dashpot_n.col(static_cast<Eigen::Index>(entry >> 1));
+      t += e.pair_dashpot_nm.col(static_cast<Eigen::Index>(entry));
+    }
+    for (std::uint32_t g = wp_.gather_offsets[k]; g < wp_.gather_offsets[k + 1]; ++g) {
+      const auto q = static_cast<Eigen::Index>(wp_.gather_entries[g] >> 1);
+      f += e.wall_dashpot_n.col(q);
+      t += e.wall_dashpot_nm.col(q);
+    }
+    e.dashpot_n.col(static_cast<Eigen::Index>(k)) = f;
+    e.dashpot_nm.col(static_cast<Eigen::Index>(k)) = t;
+  }
+
+  /// Springs' energy now, the sliders' releases, and the moving walls' work over `wall_dt`: summed
+  /// in pair order, so the account does not depend on the thread count.
+  void energy_tally(double wall_dt)
+    requires tracks_energy
+  {
+    auto& e = energy_;
+    double stored = 0.0, slip = 0.0, rolling_slip = 0.0, wall_work = 0.0, wall_dashpot = 0.0;
+    for (std::size_t q = 0; q < pp_.size(); ++q) {
+      const auto qi = static_cast<Eigen::Index>(q);
+      stored += e.pair_stored_j[qi];
+      slip += e.pair_slip_j[qi];
+      rolling_slip += e.pair_rolling_slip_j[qi];
+    }
+    for (std::size_t q = 0; q < wp_.size(); ++q) {
+      const auto qi = static_cast<Eigen::Index>(q);
+      stored += e.wall_stored_j[qi];
+      slip += e.wall_slip_j[qi];
+      rolling_slip += e.wall_rolling_slip_j[qi];
+      // a wall moving at v_w does work F . v_w on the particle; its dashpot dissipates
+      // -F_d . (v_particle - v_w): the v_w part is added here, the particle's in the kicks
+      const Vec3& vw = walls[wp_.pairs[q].j].velocity_mps;
+      wall_work += wall_force_.col(qi).dot(vw);
+      wall_dashpot += e.wall_dashpot_n.col(qi).dot(vw);
+    }
+    e.sums.elastic_j = stored;
+    e.sums.friction_j += slip;
+    e.sums.rolling_j += rolling_slip;
+    e.sums.wall_work_j += wall_dt * wall_work;
+    e.sums.dashpot_j += wall_dt * wall_dashpot;
+  }
+
+  /// Forces others add (a pipe, in add_forces) are what the force changes by across it.
+  void energy_before_external()
+    requires tracks_energy
+  {
+    energy_.external_n = particles.force_n;
+    energy_.external_nm = particles.torque_nm;
+  }
+  void energy_after_external()
+    requires tracks_energy
+  {
+    energy_.external_n = particles.force_n - energy_.external_n;
+    energy_.external_nm = particles.torque_nm - energy_.external_nm;
+  }
+
+  /// Adds `weight` times the power of the last evaluation's dashpot, external and removed forces at
+  /// velocities v and spins w (energy_budget.hpp: three calls make up the kick work).
+  void energy_kick_work(const Mat3X& v, const Mat3X& w, double weight)
+    requires tracks_energy
+  {
+    const auto& e = energy_;
+    double dashpot = 0.0, external = 0.0, removed = 0.0;
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(particles.size()); ++i) {
+      dashpot += e.dashpot_n.col(i).dot(v.col(i)) + e.dashpot_nm.col(i).dot(w.col(i));
+      external += e.external_n.col(i).dot(v.col(i)) + e.external_nm.col(i).dot(w.col(i));
+      removed += e.removed_n.col(i).dot(v.col(i)) + e.removed_nm.col(i).dot(w.col(i));
+    }
+    energy_.sums.dashpot_j -= weight * dashpot;
+    energy_.sums.external_work_j += weight * external;
+    energy_.sums.damping_j += weight * removed;
   }
 
   bool prepared_ = false;
@@ -674,6 +923,7 @@ class Soil {
   std::vector<contact::IndexPair> fresh_;
   std::vector<std::uint64_t> fresh_keys_;
   Mat3X pair_force_, pair_torque_, wall_force_, wall_torque_;  // pair_torque_: 2q on i, 2q+1 on j
+  [[no_unique_address]] typename detail::energy_of<tracks_energy>::scratch energy_{};
 };
 
 }  // namespace pipedem::dem

@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// \brief The energy balance of a soil that tracks it (the TrackEnergy slot of dem::Soil): what is
+/// stored, what came in, and what the dashpots, sliders and damping dissipated, each summed from
+/// its own work.
+///
+/// The work of a force is summed as velocity Verlet applies it: the force of evaluation n acts in
+/// the closing half kick v^{n-1/2} -> v^n and the opening one v^n -> v^{n+1/2}, and a half kick
+/// from v_a to v_b does work F . (v_a + v_b) dt / 4 (the same for torques and spins). With that the
+/// kinetic energy changes by exactly the work of the applied forces, and the balance closes up to
+/// the springs' own integration error (their work against 1/2 k delta^2), which the conservative
+/// tests bound. A power times dt with the half-step velocity instead would be off by about
+/// (1 - e^2) dt / t_contact of the dashpots' dissipation.
+#include "pipedem/core/types.hpp"
+
+namespace pipedem::dem {
+
+/// \brief The tag for dem::Soil's Energy slot: track the energy balance (costs a few passes over
+/// the particles and pairs per step; `none`, the default, costs nothing).
+struct TrackEnergy {};
+
+/// \brief A soil's energy account [J]. kinetic + elastic + potential + dissipated = initial + work in,
+/// up to the integration error: balance_error_j().
+struct EnergyBudget {
+  double kinetic_j = 0;        ///< translational and rotational, 1/2 m v^2 + 1/2 I w^2
+  double elastic_j = 0;        ///< in the contact springs (normal, tangential, rolling)
+  double potential_j = 0;      ///< of gravity, -sum m g . x (zero at the origin)
+  double dashpot_j = 0;        ///< dissipated by the normal, tangential and rolling dashpots
+  double friction_j = 0;       ///< dissipated by the Coulomb sliders, and tangential springs dropped at separation
+  double rolling_j = 0;        ///< dissipated by the rolling sliders, and rolling springs dropped at separation
+  double damping_j = 0;        ///< removed by the integrator (local damping)
+  double wall_work_j = 0;      ///< work done on the particles by moving walls
+  double external_work_j = 0;  ///< work done on the particles by forces others add (a pipe)
+  double initial_j = 0;        ///< kinetic + elastic + potential when the soil was prepared
+
+  double dissipated_j() const { return dashpot_j + friction_j + rolling_j + damping_j; }
+  double work_in_j() const { return wall_work_j + external_work_j; }
+  /// What the balance fails to close by: stored + dissipated - initial - work in.
+  double balance_error_j() const { return kinetic_j + elastic_j + potential_j + dissipated_j() - initial_j - work_in_j(); }
+};
+
+}  // namespace pipedem::dem
