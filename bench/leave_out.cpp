@@ -6,6 +6,7 @@
 //   damping    LocalDamping<> with coefficient 0               (same physics)
 //   periodic   + Periodic<0> over [-L/2, 3L/2), twice the box     (same physics: nothing meets across)
 //   no_walls   bare without its walls                          (the cost of 5 walls)
+//   energy     + dem::TrackEnergy                              (same physics, with its account)
 //   simulator  Simulator<Soil<LinearSpringDashpot>, none, none> (no pipe, no ground: should be bare)
 // and one coupled scene, the same grains with a pipe (2 cm, 8 Newmark elements, free ends) laid
 // on their surface across the box, free to settle onto them:
@@ -67,6 +68,9 @@ void BM_leave_out_damping(benchmark::State& s) {
   dem::Soil<Law, none, integrate::LocalDamping<>> soil;
   soil.integrator.coefficient = 0.0;
   run(s, soil);
+}
+void BM_leave_out_energy(benchmark::State& s) {
+  run(s, dem::Soil<Law, none, integrate::VelocityVerlet, search::VerletCells, none, none, dem::TrackEnergy>{});
 }
 void BM_leave_out_periodic(benchmark::State& s) {
   dem::Soil<Law, none, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<0>> soil;
@@ -143,6 +147,7 @@ BENCHMARK(BM_leave_out_cohesion)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_damping)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_periodic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_no_walls)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_leave_out_energy)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_simulator)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_pipe)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_leave_out_pipe_ground)->Unit(benchmark::kMillisecond);

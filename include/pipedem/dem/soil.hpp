@@ -60,6 +60,7 @@ struct EnergyScratch {
   // per particle: dashpot, external (add_forces) and integrator-removed force and torque of the last
   // evaluation, whose work is still being summed; the velocities before the closing kick
   Mat3X dashpot_n, dashpot_nm, external_n, external_nm, removed_n, removed_nm, half_velocity_mps, half_spin_radps;
+  Mat3X block_sums;  // partial sums over fixed blocks of particles
   EnergyBudget sums;  // the dissipated, work-in and initial parts; stored parts are computed on demand
 
   template <class Archive>
@@ -221,6 +222,10 @@ class Soil {
       energy_after_external();
       energy_.removed_n.setZero(3, static_cast<Eigen::Index>(particles.size()));
       energy_.removed_nm.setZero(3, static_cast<Eigen::Index>(particles.size()));
+      // the v^0 part of the first opening kick, as after a closing one
+      energy_kick_work(0.25 * time_step.time_step_s, [&](Eigen::Index i) {
+        return std::pair<Vec3, Vec3>(particles.velocity_mps.col(i), particles.spin_radps.col(i));
+      });
       energy_.sums.initial_j = particles.kinetic_energy_j() + energy_.sums.elastic_j + potential_energy_j();
     }
   }
@@ -235,10 +240,12 @@ class Soil {
   void step(AddForces&& add_forces) {
     if (!prepared_ || particles.size() != prepared_size_) prepare(add_forces);
     const double dt = time_step.time_step_s;
-    // the last evaluation's forces do their opening half kick v^n -> v^{n+1/2}: work F . (v^n + v^{n+1/2}) dt / 4
-    if constexpr (tracks_energy) energy_kick_work(particles.velocity_mps, particles.spin_radps, 0.25 * dt);
     integrator.first_half(particles, dt);
-    if constexpr (tracks_energy) energy_kick_work(particles.velocity_mps, particles.spin_radps, 0.25 * dt);
+    // the last evaluation's forces did their opening half kick v^n -> v^{n+1/2}: work F . (v^n + v^{n+1/2}) dt / 4,
+    // whose v^n part the closing kick added already
+    if constexpr (tracks_energy) energy_kick_work(0.25 * dt, [&](Eigen::Index i) {
+      return std::pair<Vec3, Vec3>(particles.velocity_mps.col(i), particles.spin_radps.col(i));
+    });
     for (std::size_t w = 0; w < walls.size(); ++w) {
       walls[w].point_m += dt * walls[w].velocity_mps;
       wall_travel_m_ = std::max(wall_travel_m_, (walls[w].point_m - wall_reference_[w]).norm());
@@ -260,9 +267,12 @@ class Soil {
     if constexpr (tracks_energy) {
       energy_.removed_n -= particles.force_n;
       energy_.removed_nm -= particles.torque_nm;
-      // the closing half kick v^{n-1/2} -> v^n
-      energy_kick_work(energy_.half_velocity_mps, energy_.half_spin_radps, 0.25 * dt);
-      energy_kick_work(particles.velocity_mps, particles.spin_radps, 0.25 * dt);
+      // the closing half kick v^{n-1/2} -> v^n, and the v^n part of the opening one to come (energy()
+      // takes that part out again until the kick is done)
+      energy_kick_work(0.25 * dt, [&](Eigen::Index i) {
+        return std::pair<Vec3, Vec3>(energy_.half_velocity_mps.col(i) + 2.0 * particles.velocity_mps.col(i),
+                                     energy_.half_spin_radps.col(i) + 2.0 * particles.spin_radps.col(i));
+      });
     }
   }
 
@@ -272,6 +282,14 @@ class Soil {
     requires tracks_energy
   {
     EnergyBudget e = energy_.sums;
+    // the opening kick of the last forces has not happened yet: take out its v^n part
+    const double quarter = 0.25 * time_step.time_step_s;
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(particles.size()); ++i) {
+      const Vec3 p = energy_powers(i, particles.velocity_mps.col(i), particles.spin_radps.col(i));
+      e.dashpot_j += quarter * p[0];
+      e.external_work_j -= quarter * p[1];
+      e.damping_j -= quarter * p[2];
+    }
     e.kinetic_j = particles.kinetic_energy_j();
     e.elastic_j = energy_.sums.elastic_j;
     e.potential_j = potential_energy_j();
@@ -888,21 +906,41 @@ class Soil {
     energy_.external_nm = particles.torque_nm - energy_.external_nm;
   }
 
-  /// Adds `weight` times the power of the last evaluation's dashpot, external and removed forces at
-  /// velocities v and spins w (energy_budget.hpp: three calls make up the kick work).
-  void energy_kick_work(const Mat3X& v, const Mat3X& w, double weight)
+  /// The powers of particle i's dashpot, external and removed forces and torques at velocity v and spin w.
+  PIPEDEM_INLINE Vec3 energy_powers(Eigen::Index i, const Vec3& v, const Vec3& w) const
     requires tracks_energy
   {
     const auto& e = energy_;
-    double dashpot = 0.0, external = 0.0, removed = 0.0;
-    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(particles.size()); ++i) {
-      dashpot += e.dashpot_n.col(i).dot(v.col(i)) + e.dashpot_nm.col(i).dot(w.col(i));
-      external += e.external_n.col(i).dot(v.col(i)) + e.external_nm.col(i).dot(w.col(i));
-      removed += e.removed_n.col(i).dot(v.col(i)) + e.removed_nm.col(i).dot(w.col(i));
+    return Vec3(e.dashpot_n.col(i).dot(v) + e.dashpot_nm.col(i).dot(w), e.external_n.col(i).dot(v) + e.external_nm.col(i).dot(w),
+                e.removed_n.col(i).dot(v) + e.removed_nm.col(i).dot(w));
+  }
+
+  /// Adds `weight` times the powers of the last evaluation's dashpot, external and removed forces at
+  /// the velocities velocity_of(i) gives (energy_budget.hpp: the calls make up the kick work).
+  /// Summed in fixed blocks of particles, then over the blocks in order: the same bits for any
+  /// thread count.
+  template <class VelocityOf>
+  void energy_kick_work(double weight, VelocityOf&& velocity_of)
+    requires tracks_energy
+  {
+    constexpr Eigen::Index block = 256;
+    const auto n = static_cast<Eigen::Index>(particles.size());
+    const Eigen::Index blocks = (n + block - 1) / block;
+    energy_.block_sums.resize(3, blocks);
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index b = 0; b < blocks; ++b) {
+      Vec3 sum = Vec3::Zero();
+      for (Eigen::Index i = b * block; i < std::min(n, (b + 1) * block); ++i) {
+        const auto [v, w] = velocity_of(i);
+        sum += energy_powers(i, v, w);
+      }
+      energy_.block_sums.col(b) = sum;
     }
-    energy_.sums.dashpot_j -= weight * dashpot;
-    energy_.sums.external_work_j += weight * external;
-    energy_.sums.damping_j += weight * removed;
+    Vec3 total = Vec3::Zero();
+    for (Eigen::Index b = 0; b < blocks; ++b) total += energy_.block_sums.col(b);
+    energy_.sums.dashpot_j -= weight * total[0];
+    energy_.sums.external_work_j += weight * total[1];
+    energy_.sums.damping_j += weight * total[2];
   }
 
   bool prepared_ = false;
