@@ -16,3 +16,7 @@ target_link_libraries(bench_beam_newmark PRIVATE pipedem::pipedem benchmark::ben
 # error against run time for the cases with closed forms (docs/accuracy.md); a plain program
 add_executable(bench_accuracy accuracy.cpp)
 target_link_libraries(bench_accuracy PRIVATE pipedem::pipedem pipedem_warnings)
+
+# what the energy balance error of an impact comes from (docs/dem.md); a plain program
+add_executable(bench_energy_sources energy_sources.cpp)
+target_link_libraries(bench_energy_sources PRIVATE pipedem::pipedem pipedem_warnings)

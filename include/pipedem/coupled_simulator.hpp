@@ -49,6 +49,26 @@ struct PipeSetup {
   double assumed_contacts_per_node = 0.0;  ///< for the time step and beam_every; 0: surface / grain area
 };
 
+/// \brief A coupled scene's energy account [J] (Simulator::energy(), a soil with dem::TrackEnergy).
+/// The soil's and the pipe's accounts are each summed from their own forces' work; the pipe
+/// contacts' dissipation is what the grains and the pipe did on them less what their springs
+/// store, so a negative value shows the coupling creating energy (a beam step too long for the
+/// contacts, say). balance_error_j() is the soil's error plus the pipe's.
+struct CoupledEnergy {
+  dem::EnergyBudget soil;               ///< the grains; the pipe contacts' work on them is its external work
+  beam::PipeEnergy pipe;                ///< the pipe; its load work includes the contacts' and its weight's
+  double pipe_weight_work_j = 0;        ///< of the pipe's self-weight
+  double pipe_contacts_stored_j = 0;    ///< in the pipe contacts' springs now
+  double pipe_contacts_initial_j = 0;   ///< ... at prepare()
+
+  double pipe_contacts_work_j() const { return -(soil.external_work_j + pipe.load_work_j - pipe_weight_work_j); }
+  double pipe_contacts_dissipated_j() const { return pipe_contacts_work_j() - (pipe_contacts_stored_j - pipe_contacts_initial_j); }
+  /// Work done on the scene from outside: moving walls, the pipe's supports, its weight.
+  double work_in_j() const { return soil.wall_work_j + pipe.support_work_j + pipe_weight_work_j; }
+  double dissipated_j() const { return soil.dissipated_j() + pipe.damping_j + pipe_contacts_dissipated_j(); }
+  double balance_error_j() const { return soil.balance_error_j() + pipe.balance_error_j(); }
+};
+
 template <class Soil, class PipeSlot, class GroundSlot>
 class Simulator {
  public:
@@ -92,8 +112,28 @@ class Simulator {
     if constexpr (has_pipe) prepare_pipe();
     auto_step_ = soil.time_step.time_step_s == 0.0;
     soil.prepare([this](dem::ParticleSet& p) { add_pipe_forces(p); });
-    if constexpr (has_pipe) check_time_step();
+    if constexpr (has_pipe) {
+      check_time_step();
+      start_displacement_ = pipe_->displacements();
+      contacts_initial_j_ = contacts_.stored_energy_j();
+    }
     prepared_ = true;
+  }
+
+  /// \brief The energy account of the whole scene since prepare() (CoupledEnergy); the soil must
+  /// track its energy (dem::TrackEnergy in its Energy slot).
+  CoupledEnergy energy() const
+    requires Soil::tracks_energy
+  {
+    CoupledEnergy e;
+    e.soil = soil.energy();
+    if constexpr (has_pipe) {
+      e.pipe = pipe_->energy();
+      e.pipe_weight_work_j = weight_.dot(pipe_->displacements() - start_displacement_);
+      e.pipe_contacts_stored_j = contacts_.stored_energy_j();
+      e.pipe_contacts_initial_j = contacts_initial_j_;
+    }
+    return e;
   }
 
   void step() {
@@ -229,7 +269,8 @@ class Simulator {
 
   template <class Archive>
   void state(Archive& ar) {
-    ar(soil, beam_every_, since_beam_, pipe_limit_s_, node_load_, load_sum_, weight_, reference_, soil_rebuilds_);
+    ar(soil, beam_every_, since_beam_, pipe_limit_s_, node_load_, load_sum_, weight_, reference_, soil_rebuilds_, start_displacement_,
+       contacts_initial_j_);
     if constexpr (has_pipe) ar(*pipe_, contacts_, state_);
   }
 
@@ -367,7 +408,8 @@ class Simulator {
   std::optional<std::conditional_t<has_pipe, PipeSlot, int>> pipe_;
   [[no_unique_address]] std::conditional_t<has_pipe, Contacts, none> contacts_{};
   [[no_unique_address]] std::conditional_t<has_pipe, coupling::PipeState, none> state_{};
-  Eigen::VectorXd node_load_, load_sum_, weight_;
+  Eigen::VectorXd node_load_, load_sum_, weight_, start_displacement_;
+  double contacts_initial_j_ = 0.0;
   Mat3X reference_;
   std::size_t soil_rebuilds_ = ~std::size_t{0};
 };

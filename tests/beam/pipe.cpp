@@ -32,8 +32,10 @@ TEST_CASE("Newmark pipe, elastic and small displacement: the linear Newmark traj
   ref.setup(k, mass, rayleigh_damping(mass, k, alpha, beta), m.prescribed, dt);
   LinearNewmark::State s{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
   double worst = 0, peak = 0;
+  Eigen::VectorXd u1;
   for (int step = 0; step < 500; ++step) {
     pipe.advance(dt, f);
+    if (step == 0) u1 = pipe.displacements();
     ref.step(s, f, Eigen::VectorXd::Zero(n));
     worst = std::max(worst, (pipe.displacements() - s.u).cwiseAbs().maxCoeff());
     peak = std::max(peak, s.u.cwiseAbs().maxCoeff());
@@ -42,6 +44,18 @@ TEST_CASE("Newmark pipe, elastic and small displacement: the linear Newmark traj
   CHECK(worst / peak < 1e-9);
   CHECK((pipe.velocities() - s.v).norm() <= 1e-8 * s.v.norm());
   CHECK(pipe.factorisations() == 1);  // the tangent never changed
+  // the energy account against the assembled matrices: kinetic 1/2 v^T M v, internal work equal to the
+  // strain energy 1/2 u^T K u (linear), and the balance closed (average acceleration: exactly)
+  const auto e = pipe.energy();
+  const double strain = 0.5 * s.u.dot(k * s.u), kinetic = 0.5 * s.v.dot(mass * s.v);
+  MESSAGE("load work " << e.load_work_j << " J: kinetic " << e.kinetic_j << ", internal " << e.internal_work_j << ", damping " << e.damping_j
+                       << "; balance error " << e.balance_error_j());
+  CHECK(e.kinetic_j == doctest::Approx(kinetic).epsilon(1e-6));
+  CHECK(e.internal_work_j == doctest::Approx(strain).epsilon(1e-6));
+  // the load is 0 at the start and f from the first step on: trapezoidal work f . (u - u_1 / 2)
+  CHECK(e.load_work_j == doctest::Approx(f.dot(s.u - 0.5 * u1)).epsilon(1e-9));
+  CHECK(e.damping_j > 0.0);
+  CHECK(std::abs(e.balance_error_j()) < 1e-8 * e.load_work_j);
 }
 
 TEST_CASE("Newmark pipe, bilinear steel: a slow tip load ramp past yield ends where the static solver does") {
@@ -72,6 +86,19 @@ TEST_CASE("Newmark pipe, bilinear steel: a slow tip load ramp past yield ends wh
   CHECK(wd == doctest::Approx(ws).epsilon(0.01));
   CHECK(dynamic.factorisations() > 1);  // refactorised once the root yielded
   CHECK(dynamic.factorisations() < 3000);
+  // the account closes through yield too (Newmark's identity holds for any internal force), and
+  // unloading leaves the plastic work behind as internal work
+  for (int step = 1; step <= 3000; ++step) {
+    f[Model::dof(8, 2)] = -p_end * (1.0 - step / 3000.0);
+    dynamic.advance(dt, f);
+  }
+  const auto e = dynamic.energy();
+  const double elastic_at_yield = 0.5 * p_yield * p_yield * l * l * l / (3 * 2.0e11 * tube.second_moment_m4());
+  MESSAGE("after unloading: internal work " << e.internal_work_j << " J (the elastic energy at first yield was " << elastic_at_yield << "), damping "
+                                            << e.damping_j << ", balance error " << e.balance_error_j());
+  CHECK(std::abs(e.balance_error_j()) < 1e-6 * e.load_work_j + 1e-9);
+  CHECK(e.internal_work_j > 0.0);
+  CHECK(dynamic.displacements()[Model::dof(8, 2)] < -1e-5);  // a permanent set
 }
 
 TEST_CASE("Newmark pipe, corotational: a small vibration is the small-displacement one") {

@@ -21,6 +21,19 @@
 
 namespace pipedem::beam {
 
+/// \brief A pipe's energy account since its start [J]: kinetic + internal = load work + support
+/// work - damping, exactly for Newmark's average acceleration (gamma 1/2, beta 1/4), whose velocity
+/// and displacement updates make 1/2 v^T M v change by exactly the trapezoidal work of M a; other
+/// gamma, beta show their numerical dissipation as balance_error_j().
+struct PipeEnergy {
+  double kinetic_j = 0;       ///< 1/2 v^T M v
+  double internal_work_j = 0; ///< work of the internal forces: strain energy plus plastic dissipation
+  double damping_j = 0;       ///< dissipated by the Rayleigh damping C v
+  double load_work_j = 0;     ///< work of the applied loads (trapezoidal over each step)
+  double support_work_j = 0;  ///< work of the reactions at the prescribed DOFs (ends moved by the ground)
+  double balance_error_j() const { return kinetic_j + internal_work_j + damping_j - load_work_j - support_work_j; }
+};
+
 template <class Element, class Material, class Kinematics = SmallDisplacement, class Solver = Newmark>
 class Pipe {
   static_assert(std::is_same_v<Element, EulerBernoulli>, "beam::Pipe: the element policy must be beam::EulerBernoulli");
@@ -59,7 +72,7 @@ class Pipe {
                            local_axes(model_.nodes_m.col(el[0]), model_.nodes_m.col(el[1]))});
       elements_.emplace_back(model_.section, material, model_.material.shear_modulus_pa(), geometry_.back().length_m);
     }
-    u_ = v_ = a_ = reaction_ = f_int_ = load_ = Eigen::VectorXd::Zero(n);
+    u_ = v_ = a_ = reaction_ = f_int_ = load_ = committed_f_int_ = Eigen::VectorXd::Zero(n);
     rotation_.assign(model_.nodes(), Mat3::Identity());
     const double time0 = 0.0;
     for (const auto& p : model_.prescribed) u_[Model::dof(p.node, p.dof)] = p.at(time0);
@@ -128,7 +141,15 @@ class Pipe {
   /// elements' plastic history, time), for checkpoints. Read into a pipe set up from the same model.
   template <class Archive>
   void state(Archive& ar) {
-    ar(u_, v_, a_, reaction_, f_int_, load_, rotation_, geometry_, elements_, last_iterations_, time_, steps_);
+    ar(u_, v_, a_, reaction_, f_int_, load_, rotation_, geometry_, elements_, last_iterations_, time_, steps_, committed_f_int_,
+       energy_.internal_work_j, energy_.damping_j, energy_.load_work_j, energy_.support_work_j);
+  }
+
+  /// The energy account since the start (PipeEnergy).
+  PipeEnergy energy() const {
+    PipeEnergy e = energy_;
+    if constexpr (Solver::dynamic) e.kinetic_j = 0.5 * v_.dot(m_.matrix() * v_);
+    return e;
   }
 
   /// The explicit solver's stable step [s] for the initial tangent and lumped mass, damping included.
@@ -249,6 +270,14 @@ class Pipe {
         converged = it > 0 && (work <= energy_tolerance * work_ref || du.norm() <= displacement_tolerance * u.norm());
       }
       if (converged) {
+        // the step's work, trapezoidal in the forces (Newmark's average acceleration makes the
+        // kinetic energy change by exactly that of M a)
+        const Eigen::VectorXd du_step = u - u_;
+        energy_.load_work_j += 0.5 * (load_ + f).dot(du_step);
+        energy_.internal_work_j += 0.5 * (committed_f_int_ + f_int_).dot(du_step);
+        energy_.support_work_j += 0.5 * support_power(reaction_, -r, du_step);
+        if constexpr (Solver::dynamic) energy_.damping_j += 0.5 * (c_.matrix() * (v_ + v)).dot(du_step);
+        committed_f_int_ = f_int_;
         u_ = u;
         rotation_ = rot;
         if constexpr (Solver::dynamic) {
@@ -286,6 +315,14 @@ class Pipe {
       const auto g = Model::dof(p.node, p.dof);
       v_[g] = (target[g] - u_[g]) / dt;
     }
+    // the step's work at this step's forces over the displacement dt v^{n+1/2}
+    {
+      const Eigen::VectorXd du_step = dt * v_;
+      energy_.load_work_j += f.dot(du_step);
+      energy_.internal_work_j += f_int_.dot(du_step);
+      energy_.support_work_j += 0.5 * support_power(-rhs, -rhs, du_step);
+      energy_.damping_j += (c_.matrix() * v_).dot(du_step);
+    }
     reaction_ = -rhs;
     apply(u_, rotation_, dt * v_);
     for (auto& e : elements_) e.commit();
@@ -297,13 +334,25 @@ class Pipe {
     }
   }
 
+  /// Half the work of the reactions before and after over the prescribed DOFs' displacement (the
+  /// reaction vector is a residual elsewhere).
+  double support_power(const Eigen::VectorXd& before, const Eigen::VectorXd& after, const Eigen::VectorXd& du) const {
+    double w = 0.0;
+    for (const auto& p : model_.prescribed) {
+      const auto g = Model::dof(p.node, p.dof);
+      w += (before[g] + after[g]) * du[g];
+    }
+    return w;
+  }
+
   Model model_;
   Solver solver_;
+  PipeEnergy energy_{};
   std::vector<ElementGeometry> geometry_;
   std::vector<element_type> elements_;
   PatternMatrix k_, m_, c_;
   std::unique_ptr<FreeDofSolver<Kinematics::symmetric_tangent>> solve_;
-  Eigen::VectorXd u_, v_, a_, reaction_, f_int_, inv_mass_, load_;
+  Eigen::VectorXd u_, v_, a_, reaction_, f_int_, inv_mass_, load_, committed_f_int_;
   int last_iterations_ = 0;
   std::vector<Mat3> rotation_;
   double time_ = 0.0;

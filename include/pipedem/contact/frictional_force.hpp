@@ -24,8 +24,9 @@ struct ForceResult {
   bool sliding;        ///< the Coulomb slider is active
   // Set only by frictional_force<true> (an energy-tracking soil):
   Vec3 dashpot_n;      ///< the dashpot part of force_on_i_n: total minus the springs' kn delta n - kt s [N]
+  Vec3 slider_n;       ///< sliding: the tangential spring's force -kt s, which the slider carries; else 0 [N]
   double stored_j;     ///< energy in the normal and tangential springs after this evaluation [J]
-  double slip_j;       ///< tangential spring energy the Coulomb slider released in this evaluation [J]
+  double released_j;   ///< sliding: the tangential spring energy given up since the last evaluation; else 0 [J]
 };
 
 /// \brief Energy in a normal spring F = kn delta whose tangent is kn_tangent: for a power law
@@ -53,8 +54,13 @@ PIPEDEM_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
 /// \brief Forces of one contact. `spring_m` is the tangential spring elongation (history),
 /// updated in place. `min_normal_n` is 0 for "no tension" (the contact ends when the force
 /// reaches zero) or -inf (ends at zero overlap; a tensile damping force is allowed).
-/// With TrackEnergy the result also splits the force into springs and dashpots and reports the
-/// springs' energy and what the slider released (no cohesion: a bond's energy is not tracked).
+/// With TrackEnergy the result also splits the force into springs, dashpots and (while sliding) the
+/// slider, and reports the springs' energy (no cohesion: a bond's energy is not tracked). While it
+/// slides the slider dissipates the energy the spring gives up plus the work the force it carries
+/// takes from the bodies, summed with the bodies' kick velocities (dem/energy_budget.hpp): the work
+/// of the force as applied. Yade's (F_trial - F) . F / kt (Smilauer et al. 2015) takes the slip at
+/// the half-step velocity instead: on a sphere sliding into rolling it leaves 2.1e-4 of the
+/// energy unaccounted against 5.7e-5 this way (tests/dem/energy.cpp).
 template <bool TrackEnergy = false>
 PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c,
                                     Vec3& spring_m, double dt_s, BondLimits bond) {
@@ -71,6 +77,7 @@ PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_no
   fn = std::max(fn, std::min(min_normal_n, -bond.tension_n));
   r.normal_n = fn;
 
+  [[maybe_unused]] const double entry_sq = spring_m.squaredNorm();
   rotate_onto_plane(spring_m, n);
   spring_m += vt * dt_s;
   Vec3 ft = -k.kt * spring_m - k.ct * vt;
@@ -84,21 +91,22 @@ PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_no
     }
     r.sliding = true;
     ft *= cap / std::sqrt(ft_sq);
-    [[maybe_unused]] const Vec3 trial_m = spring_m;
     // The spring keeps the elastic part of the limited force (Cundall and Strack 1979).
     spring_m = k.kt > 0.0 ? Vec3(-(ft + k.ct * vt) / k.kt) : Vec3::Zero();
-    // The slider's work: the spring force kt s times the slip s_trial - s (Yade's plastic
-    // dissipation, (F_trial - F) . F / kt; Smilauer et al. 2015). Not 1/2 kt (|s_trial|^2 - |s|^2):
-    // a trial step far past the cap (kt v dt >> mu F_n) was never applied as a force.
-    if constexpr (TrackEnergy) r.slip_j = k.kt * spring_m.dot(trial_m - spring_m);
+    if constexpr (TrackEnergy) {
+      r.slider_n = -k.kt * spring_m;
+      r.released_j = 0.5 * k.kt * (entry_sq - spring_m.squaredNorm());
+    }
   } else if constexpr (TrackEnergy) {
-    r.slip_j = 0.0;
+    r.slider_n.setZero();
+    r.released_j = 0.0;
   }
   r.tangential_n = ft;
   r.force_on_i_n = fn * n + ft;
   if constexpr (TrackEnergy) {
     // total = springs + dashpots exactly, also at the slider (the spring keeps total + ct vt) and at
-    // the no-tension limit (the dashpot part is then -kn delta)
+    // the no-tension limit (the dashpot part is then -kn delta); while sliding the tangential
+    // spring's part is the slider's (slider_n)
     r.dashpot_n = r.force_on_i_n - (k.kn * c.overlap_m) * n + k.kt * spring_m;
     r.stored_j = normal_spring_energy_j(k, c.overlap_m) + 0.5 * k.kt * spring_m.squaredNorm();
   }

@@ -54,6 +54,7 @@ class PipeContacts {
     Vec3 torque_on_particle_nm = Vec3::Zero();
     double s = 0.0;  ///< where along the element it acts
     beam::Vec12 nodal_load = beam::Vec12::Zero();  ///< on the element's nodes (forces, moments), global
+    double stored_j = 0.0;       ///< energy in its springs (normal, tangential, rolling) after the last evaluation
     bool counts_now = false;     ///< scratch of the evaluation
     Vec3 gap_vector_m = Vec3::Zero();
   };
@@ -144,6 +145,12 @@ class PipeContacts {
   template <class Archive>
   void state(Archive& ar) {
     ar(list_, near_, cells_, group_start_, by_element_start_, by_element_, element_load_, element_count_hint_);
+  }
+  /// Energy in the springs of every pipe contact now [J], summed in list order.
+  double stored_energy_j() const {
+    double e = 0.0;
+    for (const auto& c : list_) e += c.stored_j;
+    return e;
   }
   std::size_t touching() const {
     std::size_t n = 0;
@@ -283,6 +290,7 @@ class PipeContacts {
       c.touching = c.counts_now;
       if (!c.counts_now) {
         c.history = History{};
+        c.stored_j = 0.0;
         c.normal_force_n = 0.0;
         c.force_on_particle_n.setZero();
         c.torque_on_particle_nm.setZero();
@@ -304,10 +312,13 @@ class PipeContacts {
       const contact::Coefficients kc = law.coefficients(cp);
       const contact::ForceResult r = contact::frictional_force(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{});
       Vec3 ti = -li * n.cross(r.tangential_n), mp = -lp * n.cross(r.tangential_n);
+      c.stored_j = contact::normal_spring_energy_j(kc, overlap) + 0.5 * kc.kt * c.history.spring_m.squaredNorm();
       if constexpr (has_rolling) {
         const Vec3 m = rolling.moment(cp, kc, r.normal_n, c.history.rolling, dt);
         ti += m;
         mp -= m;
+        if constexpr (requires { c.history.rolling.angle_rad; })
+          c.stored_j += 0.5 * rolling.stiffness(kc, ri, rp) * c.history.rolling.angle_rad.squaredNorm();
       }
       c.normal_force_n = r.normal_n;
       c.force_on_particle_n = r.force_on_i_n;

@@ -51,22 +51,35 @@ struct ShearEnergy {
   double tangential_j = 0.0, rolling_j = 0.0;
 };
 
+/// What the energy account keeps of one kind of contact (particle pairs, or particle-wall pairs)
+/// per evaluation: the non-conservative parts of the forces on body i and of the torques (pairs: 2 q
+/// on i, 2 q + 1 on j; walls: q), the springs' energy, what the sliders' springs gave up.
+struct ContactEnergy {
+  Mat3X dashpot_n, dashpot_nm, slider_n, slider_nm, rolling_slider_nm;
+  VecX stored_j, released_j, rolling_released_j;
+  void resize(Eigen::Index contacts, Eigen::Index torque_columns) {
+    dashpot_n.resize(3, contacts);
+    slider_n.resize(3, contacts);
+    for (Mat3X* m : {&dashpot_nm, &slider_nm, &rolling_slider_nm}) m->resize(3, torque_columns);
+    for (VecX* v : {&stored_j, &released_j, &rolling_released_j}) v->resize(contacts);
+  }
+};
+
 /// The work space of an energy-tracking soil (an empty member otherwise).
 struct EnergyScratch {
-  // per pair (particle-particle, then particle-wall): the dashpot parts of the force on i and of the
-  // torques (2 q on i, 2 q + 1 on j), the springs' energy, what the sliders released
-  Mat3X pair_dashpot_n, pair_dashpot_nm, wall_dashpot_n, wall_dashpot_nm;
-  VecX pair_stored_j, pair_slip_j, pair_rolling_slip_j, wall_stored_j, wall_slip_j, wall_rolling_slip_j;
-  // per particle: dashpot, external (add_forces) and integrator-removed force and torque of the last
-  // evaluation, whose work is still being summed; the velocities before the closing kick
-  Mat3X dashpot_n, dashpot_nm, external_n, external_nm, removed_n, removed_nm, half_velocity_mps, half_spin_radps;
-  Mat3X block_sums;  // partial sums over fixed blocks of particles
-  EnergyBudget sums;  // the dissipated, work-in and initial parts; stored parts are computed on demand
+  ContactEnergy pairs, walls;
+  // per particle: the dashpot, slider, rolling slider, external (add_forces) and integrator-removed
+  // forces and torques of the last evaluation, whose work is still being summed; the velocities
+  // before the closing kick
+  Mat3X dashpot_n, dashpot_nm, slider_n, slider_nm, rolling_slider_nm, external_n, external_nm, removed_n, removed_nm,
+      half_velocity_mps, half_spin_radps;
+  Eigen::Matrix<double, 5, Eigen::Dynamic> block_sums;  // partial sums over fixed blocks of particles
+  EnergyBudget sums;  // the dissipated, work-in, initial and elastic parts; kinetic and potential are computed on demand
 
   template <class Archive>
   void state(Archive& ar) {
-    ar(dashpot_n, dashpot_nm, external_n, external_nm, removed_n, removed_nm, sums.dashpot_j, sums.friction_j, sums.rolling_j,
-       sums.damping_j, sums.wall_work_j, sums.external_work_j, sums.initial_j, sums.elastic_j);
+    ar(dashpot_n, dashpot_nm, slider_n, slider_nm, rolling_slider_nm, external_n, external_nm, removed_n, removed_nm, sums.dashpot_j,
+       sums.friction_j, sums.rolling_j, sums.damping_j, sums.wall_work_j, sums.external_work_j, sums.initial_j, sums.elastic_j);
   }
 };
 template <bool Track>
@@ -284,12 +297,8 @@ class Soil {
     EnergyBudget e = energy_.sums;
     // the opening kick of the last forces has not happened yet: take out its v^n part
     const double quarter = 0.25 * time_step.time_step_s;
-    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(particles.size()); ++i) {
-      const Vec3 p = energy_powers(i, particles.velocity_mps.col(i), particles.spin_radps.col(i));
-      e.dashpot_j += quarter * p[0];
-      e.external_work_j -= quarter * p[1];
-      e.damping_j -= quarter * p[2];
-    }
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(particles.size()); ++i)
+      energy_book(e, -quarter, energy_powers(i, particles.velocity_mps.col(i), particles.spin_radps.col(i)));
     e.kinetic_j = particles.kinetic_energy_j();
     e.elastic_j = energy_.sums.elastic_j;
     e.potential_j = potential_energy_j();
@@ -641,10 +650,10 @@ class Soil {
   struct Response {
     contact::ForceResult force;
     Vec3 rolling_moment_nm;  ///< on body i (zero without rolling resistance)
-    // energy tracking only: the rolling dashpot's part of the moment, the rolling spring's energy
-    // and what the rolling slider released
-    Vec3 rolling_dashpot_nm;
-    double rolling_stored_j, rolling_slip_j;
+    // energy tracking only: the rolling dashpot's and (while it slides) the rolling slider's parts of
+    // the moment, the rolling spring's energy and what it gave up while sliding
+    Vec3 rolling_dashpot_nm, rolling_slider_nm;
+    double rolling_stored_j, rolling_released_j;
   };
 
   /// \brief The response of one contact under law `l`: bonds form (on new contacts, if asked),
@@ -663,21 +672,26 @@ class Soil {
       if (out.force.bond_broken) h.bond = {false, true};
     if constexpr (tracks_energy && has_rolling) {
       static_assert(requires { h.rolling.angle_rad; }, "TrackEnergy needs a rolling history with the spring's angle_rad");
-      // the trial angle, as the rolling kernel forms it, for what its slider releases
+      // the trial angle, as the rolling kernel forms it: the slider acted if the spring ended elsewhere
       const Vec3 w = c.spin_radps - c.spin_radps.dot(c.normal) * c.normal;
+      const double entry_sq = h.rolling.angle_rad.squaredNorm();
       Vec3 trial = h.rolling.angle_rad;
       contact::rotate_onto_plane(trial, c.normal);
       trial += w * dt;
       out.rolling_moment_nm = rolling.moment(c, k, out.force.normal_n, h.rolling, dt);
       const double kr = rolling.stiffness(k, c.radius_i_m, c.radius_j_m);
-      out.rolling_dashpot_nm = out.rolling_moment_nm + kr * h.rolling.angle_rad;
+      const Vec3 spring = -kr * h.rolling.angle_rad;
+      out.rolling_dashpot_nm = out.rolling_moment_nm - spring;
       out.rolling_stored_j = 0.5 * kr * h.rolling.angle_rad.squaredNorm();
-      out.rolling_slip_j = kr * h.rolling.angle_rad.dot(trial - h.rolling.angle_rad);  // as the tangential slider
+      const bool slid = (h.rolling.angle_rad - trial).squaredNorm() > 1e-24 * trial.squaredNorm();
+      out.rolling_slider_nm = slid ? spring : Vec3::Zero();  // as the tangential slider
+      out.rolling_released_j = slid ? 0.5 * kr * entry_sq - out.rolling_stored_j : 0.0;
     } else if constexpr (has_rolling) {
       out.rolling_moment_nm = rolling.moment(c, k, out.force.normal_n, h.rolling, dt);
     } else if constexpr (tracks_energy) {
       out.rolling_dashpot_nm.setZero();
-      out.rolling_stored_j = out.rolling_slip_j = 0.0;
+      out.rolling_slider_nm.setZero();
+      out.rolling_stored_j = out.rolling_released_j = 0.0;
     }
     if constexpr (tracks_energy) h.energy = {0.5 * k.kt * h.spring_m.squaredNorm(), out.rolling_stored_j};
     return out;
@@ -698,11 +712,7 @@ class Soil {
       pair_force_.col(qi).setZero();
       pair_torque_.col(2 * qi).setZero();
       pair_torque_.col(2 * qi + 1).setZero();
-      if constexpr (tracks_energy) {
-        energy_.pair_dashpot_nm.col(2 * qi + 1).setZero();
-        energy_dropped(energy_.pair_dashpot_n, energy_.pair_dashpot_nm, energy_.pair_stored_j, energy_.pair_slip_j,
-                       energy_.pair_rolling_slip_j, qi, 2 * qi, h);
-      }
+      if constexpr (tracks_energy) energy_dropped(energy_.pairs, qi, 2 * qi, 2 * qi + 1, h);
       h = History{};
       return;
     }
@@ -724,25 +734,37 @@ class Soil {
     pair_torque_.col(2 * qi) = ti;
     pair_torque_.col(2 * qi + 1) = tj;
     if constexpr (tracks_energy) {
-      const Vec3 td = n.cross(r.force.dashpot_n);  // n x (dashpot force): its normal part drops out
-      energy_.pair_dashpot_n.col(qi) = r.force.dashpot_n;
-      energy_.pair_dashpot_nm.col(2 * qi) = -li * td + r.rolling_dashpot_nm;
-      energy_.pair_dashpot_nm.col(2 * qi + 1) = -lj * td - r.rolling_dashpot_nm;
-      energy_.pair_stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
-      energy_.pair_slip_j[qi] = r.force.slip_j;
-      energy_.pair_rolling_slip_j[qi] = r.rolling_slip_j;
+      auto& e = energy_.pairs;
+      const Vec3 td = n.cross(r.force.dashpot_n), ts = n.cross(r.force.slider_n);  // the normal parts drop out
+      e.dashpot_n.col(qi) = r.force.dashpot_n;
+      e.dashpot_nm.col(2 * qi) = -li * td + r.rolling_dashpot_nm;
+      e.dashpot_nm.col(2 * qi + 1) = -lj * td - r.rolling_dashpot_nm;
+      e.slider_n.col(qi) = r.force.slider_n;
+      e.slider_nm.col(2 * qi) = -li * ts;
+      e.slider_nm.col(2 * qi + 1) = -lj * ts;
+      e.rolling_slider_nm.col(2 * qi) = r.rolling_slider_nm;
+      e.rolling_slider_nm.col(2 * qi + 1) = -r.rolling_slider_nm;
+      e.stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
+      e.released_j[qi] = r.force.released_j;
+      e.rolling_released_j[qi] = r.rolling_released_j;
     }
   }
 
-  /// An energy-tracking contact that ends: no dashpot, nothing stored; its shear springs' energy
-  /// is released (the model drops them).
-  PIPEDEM_INLINE void energy_dropped(Mat3X& dashpot_n, Mat3X& dashpot_nm, VecX& stored, VecX& slip, VecX& rolling_slip,
-                                     Eigen::Index q, Eigen::Index torque_col, const History& h) const {
-    dashpot_n.col(q).setZero();
-    dashpot_nm.col(torque_col).setZero();
-    stored[q] = 0.0;
-    slip[q] = h.energy.tangential_j;
-    rolling_slip[q] = h.energy.rolling_j;
+  /// An energy-tracking contact that ends: nothing acts, nothing is stored; its shear springs'
+  /// energy is given up (the model drops them), to the sliders' account.
+  template <class ContactEnergy>
+  PIPEDEM_INLINE static void energy_dropped(ContactEnergy& e, Eigen::Index q, Eigen::Index torque_i, Eigen::Index torque_j,
+                                            const History& h) {
+    e.dashpot_n.col(q).setZero();
+    e.slider_n.col(q).setZero();
+    for (const Eigen::Index t : {torque_i, torque_j}) {
+      e.dashpot_nm.col(t).setZero();
+      e.slider_nm.col(t).setZero();
+      e.rolling_slider_nm.col(t).setZero();
+    }
+    e.stored_j[q] = 0.0;
+    e.released_j[q] = h.energy.tangential_j;
+    e.rolling_released_j[q] = h.energy.rolling_j;
   }
 
   /// One particle-wall pair.
@@ -758,8 +780,7 @@ class Soil {
     if (t.overlap_m <= 0.0 && !bonded) {
       wall_force_.col(qi).setZero();
       wall_torque_.col(qi).setZero();
-      if constexpr (tracks_energy) energy_dropped(energy_.wall_dashpot_n, energy_.wall_dashpot_nm, energy_.wall_stored_j,
-                                                  energy_.wall_slip_j, energy_.wall_rolling_slip_j, qi, qi, h);
+      if constexpr (tracks_energy) energy_dropped(energy_.walls, qi, qi, qi, h);
       h = History{};
       return;
     }
@@ -774,11 +795,15 @@ class Soil {
     wall_force_.col(qi) = r.force.force_on_i_n;
     wall_torque_.col(qi) = ti;
     if constexpr (tracks_energy) {
-      energy_.wall_dashpot_n.col(qi) = r.force.dashpot_n;
-      energy_.wall_dashpot_nm.col(qi) = -li * t.normal.cross(r.force.dashpot_n) + r.rolling_dashpot_nm;
-      energy_.wall_stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
-      energy_.wall_slip_j[qi] = r.force.slip_j;
-      energy_.wall_rolling_slip_j[qi] = r.rolling_slip_j;
+      auto& e = energy_.walls;
+      e.dashpot_n.col(qi) = r.force.dashpot_n;
+      e.dashpot_nm.col(qi) = -li * t.normal.cross(r.force.dashpot_n) + r.rolling_dashpot_nm;
+      e.slider_n.col(qi) = r.force.slider_n;
+      e.slider_nm.col(qi) = -li * t.normal.cross(r.force.slider_n);
+      e.rolling_slider_nm.col(qi) = r.rolling_slider_nm;
+      e.stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
+      e.released_j[qi] = r.force.released_j;
+      e.rolling_released_j[qi] = r.rolling_released_j;
     }
   }
 
@@ -827,69 +852,72 @@ class Soil {
   void energy_resize()
     requires tracks_energy
   {
-    auto& e = energy_;
     const auto np = static_cast<Eigen::Index>(pp_.size()), nw = static_cast<Eigen::Index>(wp_.size());
     const auto n = static_cast<Eigen::Index>(particles.size());
-    e.pair_dashpot_n.resize(3, np);
-    e.pair_dashpot_nm.resize(3, 2 * np);
-    e.wall_dashpot_n.resize(3, nw);
-    e.wall_dashpot_nm.resize(3, nw);
-    for (VecX* v : {&e.pair_stored_j, &e.pair_slip_j, &e.pair_rolling_slip_j}) v->resize(np);
-    for (VecX* v : {&e.wall_stored_j, &e.wall_slip_j, &e.wall_rolling_slip_j}) v->resize(nw);
-    e.dashpot_n.resize(3, n);
-    e.dashpot_nm.resize(3, n);
+    energy_.pairs.resize(np, 2 * np);
+    energy_.walls.resize(nw, nw);
+    for (Mat3X* m : {&energy_.dashpot_n, &energy_.dashpot_nm, &energy_.slider_n, &energy_.slider_nm, &energy_.rolling_slider_nm})
+      m->resize(3, n);
   }
 
-  /// Particle k's dashpot force and torque, summed in the gather table's order.
+  /// Particle k's non-conservative forces and torques, summed in the gather table's order.
   PIPEDEM_INLINE void energy_gather(std::int64_t k)
     requires tracks_energy
   {
-    auto& e = energy_;
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    const auto& ep = energy_.pairs;
+    const auto& ew = energy_.walls;
+    Vec3 fd = Vec3::Zero(), td = Vec3::Zero(), fs = Vec3::Zero(), ts = Vec3::Zero(), tr = Vec3::Zero();
     for (std::uint32_t g = pp_.gather_offsets[k]; g < pp_.gather_offsets[k + 1]; ++g) {
       const std::uint32_t entry = pp_.gather_entries[g];
       const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
-      f += sign * e.pair_dashpot_n.col(static_cast<Eigen::Index>(entry >> 1));
-      t += e.pair_dashpot_nm.col(static_cast<Eigen::Index>(entry));
+      const auto q = static_cast<Eigen::Index>(entry >> 1), t = static_cast<Eigen::Index>(entry);
+      fd += sign * ep.dashpot_n.col(q);
+      fs += sign * ep.slider_n.col(q);
+      td += ep.dashpot_nm.col(t);
+      ts += ep.slider_nm.col(t);
+      tr += ep.rolling_slider_nm.col(t);
     }
     for (std::uint32_t g = wp_.gather_offsets[k]; g < wp_.gather_offsets[k + 1]; ++g) {
       const auto q = static_cast<Eigen::Index>(wp_.gather_entries[g] >> 1);
-      f += e.wall_dashpot_n.col(q);
-      t += e.wall_dashpot_nm.col(q);
+      fd += ew.dashpot_n.col(q);
+      fs += ew.slider_n.col(q);
+      td += ew.dashpot_nm.col(q);
+      ts += ew.slider_nm.col(q);
+      tr += ew.rolling_slider_nm.col(q);
     }
-    e.dashpot_n.col(static_cast<Eigen::Index>(k)) = f;
-    e.dashpot_nm.col(static_cast<Eigen::Index>(k)) = t;
+    const auto i = static_cast<Eigen::Index>(k);
+    energy_.dashpot_n.col(i) = fd;
+    energy_.dashpot_nm.col(i) = td;
+    energy_.slider_n.col(i) = fs;
+    energy_.slider_nm.col(i) = ts;
+    energy_.rolling_slider_nm.col(i) = tr;
   }
 
-  /// Springs' energy now, the sliders' releases, and the moving walls' work over `wall_dt`: summed
-  /// in pair order, so the account does not depend on the thread count.
+  /// Springs' energy now, what the sliding springs gave up, and the moving walls' work over
+  /// `wall_dt`: summed in pair order, so the account does not depend on the thread count.
   void energy_tally(double wall_dt)
     requires tracks_energy
   {
-    auto& e = energy_;
-    double stored = 0.0, slip = 0.0, rolling_slip = 0.0, wall_work = 0.0, wall_dashpot = 0.0;
-    for (std::size_t q = 0; q < pp_.size(); ++q) {
-      const auto qi = static_cast<Eigen::Index>(q);
-      stored += e.pair_stored_j[qi];
-      slip += e.pair_slip_j[qi];
-      rolling_slip += e.pair_rolling_slip_j[qi];
-    }
+    const auto& ep = energy_.pairs;
+    const auto& ew = energy_.walls;
+    double stored = ep.stored_j.sum() + ew.stored_j.sum();
+    double released = ep.released_j.sum() + ew.released_j.sum();
+    double rolling_released = ep.rolling_released_j.sum() + ew.rolling_released_j.sum();
+    double wall_work = 0.0, wall_dashpot = 0.0, wall_slider = 0.0;
     for (std::size_t q = 0; q < wp_.size(); ++q) {
       const auto qi = static_cast<Eigen::Index>(q);
-      stored += e.wall_stored_j[qi];
-      slip += e.wall_slip_j[qi];
-      rolling_slip += e.wall_rolling_slip_j[qi];
-      // a wall moving at v_w does work F . v_w on the particle; its dashpot dissipates
-      // -F_d . (v_particle - v_w): the v_w part is added here, the particle's in the kicks
+      // a wall moving at v_w does work F . v_w on the particle; a dashpot or slider against it
+      // dissipates -F . (v_particle - v_w): the v_w part is added here, the particle's in the kicks
       const Vec3& vw = walls[wp_.pairs[q].j].velocity_mps;
       wall_work += wall_force_.col(qi).dot(vw);
-      wall_dashpot += e.wall_dashpot_n.col(qi).dot(vw);
+      wall_dashpot += ew.dashpot_n.col(qi).dot(vw);
+      wall_slider += ew.slider_n.col(qi).dot(vw);
     }
-    e.sums.elastic_j = stored;
-    e.sums.friction_j += slip;
-    e.sums.rolling_j += rolling_slip;
-    e.sums.wall_work_j += wall_dt * wall_work;
-    e.sums.dashpot_j += wall_dt * wall_dashpot;
+    energy_.sums.elastic_j = stored;
+    energy_.sums.friction_j += released + wall_dt * wall_slider;
+    energy_.sums.rolling_j += rolling_released;
+    energy_.sums.wall_work_j += wall_dt * wall_work;
+    energy_.sums.dashpot_j += wall_dt * wall_dashpot;
   }
 
   /// Forces others add (a pipe, in add_forces) are what the force changes by across it.
@@ -906,19 +934,32 @@ class Soil {
     energy_.external_nm = particles.torque_nm - energy_.external_nm;
   }
 
-  /// The powers of particle i's dashpot, external and removed forces and torques at velocity v and spin w.
-  PIPEDEM_INLINE Vec3 energy_powers(Eigen::Index i, const Vec3& v, const Vec3& w) const
+  using Powers = Eigen::Matrix<double, 5, 1>;
+  /// The powers of particle i's dashpot, slider, rolling slider, external and removed forces and
+  /// torques at velocity v and spin w.
+  PIPEDEM_INLINE Powers energy_powers(Eigen::Index i, const Vec3& v, const Vec3& w) const
     requires tracks_energy
   {
     const auto& e = energy_;
-    return Vec3(e.dashpot_n.col(i).dot(v) + e.dashpot_nm.col(i).dot(w), e.external_n.col(i).dot(v) + e.external_nm.col(i).dot(w),
-                e.removed_n.col(i).dot(v) + e.removed_nm.col(i).dot(w));
+    Powers p;
+    p << e.dashpot_n.col(i).dot(v) + e.dashpot_nm.col(i).dot(w), e.slider_n.col(i).dot(v) + e.slider_nm.col(i).dot(w),
+        e.rolling_slider_nm.col(i).dot(w), e.external_n.col(i).dot(v) + e.external_nm.col(i).dot(w),
+        e.removed_n.col(i).dot(v) + e.removed_nm.col(i).dot(w);
+    return p;
   }
 
-  /// Adds `weight` times the powers of the last evaluation's dashpot, external and removed forces at
-  /// the velocities velocity_of(i) gives (energy_budget.hpp: the calls make up the kick work).
-  /// Summed in fixed blocks of particles, then over the blocks in order: the same bits for any
-  /// thread count.
+  /// Books `weight` times powers p: the dissipative forces' work is lost, the external forces' comes in.
+  static void energy_book(EnergyBudget& b, double weight, const Powers& p) {
+    b.dashpot_j -= weight * p[0];
+    b.friction_j -= weight * p[1];
+    b.rolling_j -= weight * p[2];
+    b.external_work_j += weight * p[3];
+    b.damping_j += weight * p[4];
+  }
+
+  /// Books `weight` times the powers of the last evaluation's forces at the velocities
+  /// velocity_of(i) gives (energy_budget.hpp: the calls make up the kick work). Summed in fixed
+  /// blocks of particles, then over the blocks in order: the same bits for any thread count.
   template <class VelocityOf>
   void energy_kick_work(double weight, VelocityOf&& velocity_of)
     requires tracks_energy
@@ -926,21 +967,19 @@ class Soil {
     constexpr Eigen::Index block = 256;
     const auto n = static_cast<Eigen::Index>(particles.size());
     const Eigen::Index blocks = (n + block - 1) / block;
-    energy_.block_sums.resize(3, blocks);
+    energy_.block_sums.resize(5, blocks);
 #pragma omp parallel for schedule(static)
     for (Eigen::Index b = 0; b < blocks; ++b) {
-      Vec3 sum = Vec3::Zero();
+      Powers sum = Powers::Zero();
       for (Eigen::Index i = b * block; i < std::min(n, (b + 1) * block); ++i) {
         const auto [v, w] = velocity_of(i);
         sum += energy_powers(i, v, w);
       }
       energy_.block_sums.col(b) = sum;
     }
-    Vec3 total = Vec3::Zero();
+    Powers total = Powers::Zero();
     for (Eigen::Index b = 0; b < blocks; ++b) total += energy_.block_sums.col(b);
-    energy_.sums.dashpot_j -= weight * total[0];
-    energy_.sums.external_work_j += weight * total[1];
-    energy_.sums.damping_j += weight * total[2];
+    energy_book(energy_.sums, weight, total);
   }
 
   bool prepared_ = false;
