@@ -35,7 +35,7 @@ add_executable(strike_slip strike_slip/main.cpp)
 target_link_libraries(strike_slip PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(strike_slip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/strike_slip)
 # the direction at a tiny size: tension at least 10 % above compression, the largest force growing with slip
-add_test(NAME example_strike_slip COMMAND strike_slip --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02 --check
+add_test(NAME example_strike_slip COMMAND strike_slip --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02 --check --energy
          --out ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/test_out)
 # SIGINT writes a checkpoint and exits cleanly; the resumed run ends where an uninterrupted one does
 add_test(NAME example_strike_slip_interrupt

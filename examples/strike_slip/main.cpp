@@ -37,6 +37,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <pipedem/pipedem.hpp>
@@ -51,6 +52,8 @@ using Rolling = contact::IwashitaOdaRolling;
 using Soil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>>;
 using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
 using Sim = Simulator<Soil, Pipe, ground::StrikeSlip>;
+// --energy: the same soil with its energy account (dem::TrackEnergy; about 1.4x the DEM's cost)
+using TrackedSoil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>, dem::TrackEnergy>;
 // deposition only: the same springs without dashpots, local damping instead (the state at rest
 // matters, not how it got there)
 using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells, none, walls::Periodic<1>>;
@@ -60,7 +63,7 @@ struct Options {
   double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2, checkpoint_every_s = 0.0;
   int beam_every = 0;
   std::string packing, resume, out = "out/strike_slip";
-  bool check = false, check_error = false;
+  bool check = false, check_error = false, energy = false;
 };
 
 // paper 001, table 1
@@ -151,10 +154,11 @@ StrainPeaks strain_peaks(const Pipe& pipe, double fault_x_m, double half_span_m)
   return s;
 }
 /// The largest particle force on one pipe node [N] (paper 001 fig. 6).
-double max_node_force(const Sim& s) {
+template <class S>
+double max_node_force(const S& s) {
   const auto& f = s.pipe_loads();
   double m = 0;
-  for (Eigen::Index k = 0; k < f.size() / 6; ++k) m = std::max(m, f.segment<3>(6 * k).norm());
+  for (Eigen::Index k = 0; k < f.size() / 6; ++k) m = std::max(m, f.template segment<3>(6 * k).norm());
   return m;
 }
 
@@ -163,11 +167,14 @@ double max_node_force(const Sim& s) {
 struct RunResult {
   int exit_code = 0;
   double ratio = 0, tension = 0, compression = 0, force_slope = 0, force_at_end = 0, force_at_half = 0;
+  double energy_error = -1;  ///< |balance error| over the larger of work in and dissipated (--energy), else -1
 };
 
 /// The coupled run on a packing: set-up, the slip with its observers and outputs, the key numbers.
+template <class SoilT>
 RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::steady_clock::time_point t0) {
-  Soil soil = make_soil<Soil>(o);
+  using Sim = Simulator<SoilT, Pipe, ground::StrikeSlip>;
+  SoilT soil = make_soil<SoilT>(o);
   soil.particles = packing.particles;
   soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
   const double settle_s = 0.05, x_f = 0.5 * o.length_m;
@@ -181,7 +188,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   // the ends move with their blocks (paper: "displacements along the strike direction are
   // constrained at the two extreme nodes"); stiffness-proportional damping 2e-4 s (the paper
   // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
-  Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
+  typename Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
   setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
   sim.prepare();
@@ -196,6 +203,25 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
 
   io::CsvTable series(o.out + "/strike_slip.csv", {"time_s", "slip_m", "max_tensile_strain", "max_compressive_strain", "max_node_force_n",
                                                    "pipe_contacts"});
+  // the energy account (--energy): every column summed from its own forces' work (docs/coupling.md)
+  std::optional<io::CsvTable> energy;
+  if constexpr (SoilT::tracks_energy)
+    energy.emplace(o.out + "/energy.csv",
+                   std::vector<std::string>{"time_s", "slip_m", "work_in_j", "walls_work_j", "pipe_support_work_j", "pipe_weight_work_j",
+                                            "soil_kinetic_j", "soil_elastic_j", "soil_potential_j", "pipe_kinetic_j",
+                                            "pipe_internal_work_j", "pipe_contacts_stored_j", "dashpots_j", "friction_j", "rolling_j",
+                                            "pipe_damping_j", "pipe_contacts_dissipated_j", "balance_error_j", "initial_j"});
+  auto add_energy = [&](const Sim& s) {
+    if constexpr (SoilT::tracks_energy) {
+      const auto e = s.energy();
+      energy->add({s.time_s(), s.ground_amount_m(), e.work_in_j(), e.soil.wall_work_j, e.pipe.support_work_j, e.pipe_weight_work_j,
+                   e.soil.kinetic_j, e.soil.elastic_j, e.soil.potential_j, e.pipe.kinetic_j, e.pipe.internal_work_j,
+                   e.pipe_contacts_stored_j, e.soil.dashpot_j, e.soil.friction_j, e.soil.rolling_j, e.pipe.damping_j,
+                   e.pipe_contacts_dissipated_j(), e.balance_error_j(), e.soil.initial_j + e.pipe_contacts_initial_j});
+    } else {
+      (void)s;
+    }
+  };
   io::VtkSeries vtk(o.out, "strike_slip");
   io::PipeVtkSeries pipe_vtk(o.out, "pipe");
   // force-displacement of the nodes beside the fault (paper 001 fig. 8)
@@ -214,6 +240,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
     if (p.compression < peak.compression) peak.compression = p.compression, peak.compression_x = p.compression_x;
     const double f = max_node_force(s), slip = s.ground_amount_m();
     series.add({s.time_s(), slip, p.tension, p.compression, f, static_cast<double>(s.pipe_contacts().touching())});
+    add_energy(s);
     nodes.add(s);
     if (slip > 0) force_curve.push_back({slip, f});
     // the particle force per node at a quarter, half, three quarters and all of the slip (fig. 5)
@@ -230,6 +257,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       pipe_vtk.write(s.pipe(), s.time_s());
       series.write();
       nodes.write();
+      if (energy) energy->write();
       next_frame += 0.05;
     }
   };
@@ -249,6 +277,22 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   observe(sim);
   series.write();
   nodes.write();
+  if constexpr (SoilT::tracks_energy) {
+    energy->write();
+    const auto e = sim.energy();
+    std::printf("\nenergy: work in %.4g J (walls %.4g, pipe supports %.4g, pipe weight %.4g); dissipated %.4g J (dashpots %.4g, "
+                "friction %.4g, rolling %.4g, pipe damping %.4g, pipe contacts %.4g); balance error %.3g J (%.2f %% of the larger)\n",
+                e.work_in_j(), e.soil.wall_work_j, e.pipe.support_work_j, e.pipe_weight_work_j, e.dissipated_j(), e.soil.dashpot_j,
+                e.soil.friction_j, e.soil.rolling_j, e.pipe.damping_j, e.pipe_contacts_dissipated_j(), e.balance_error_j(),
+                100.0 * e.balance_error_j() / std::max(e.work_in_j(), e.dissipated_j()));
+    const std::string energy_plot =
+        "set terminal pngcairo size 900,600\nset output 'energy.png'\nset datafile separator ','\nset grid\nset key left top\n"
+        "set title 'energy account (paper 001 scene; the slip starts at 0.05 s)'\nset xlabel 'time [s]'\nset ylabel 'J'\n"
+        "plot 'energy.csv' using 1:3 with lines lw 2 title 'work in', '' using 1:($13+$14+$15+$16+$17) with lines lw 2 "
+        "title 'dissipated', '' using 1:($7+$8+$9+$10+$11+$12-$19) with lines lw 2 title 'stored - initial (kinetic, elastic, potential, pipe)', "
+        "'' using 1:18 with lines title 'balance error'\n";
+    if (!io::run_gnuplot(o.out + "/energy.plt", energy_plot)) std::printf("(gnuplot missing: energy.plt left for later)\n");
+  }
   beam::write_pipe_profile(o.out + "/profile.csv", sim.pipe());
 
   // the largest force against slip: least-squares line and its coefficient of determination,
@@ -300,7 +344,12 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   std::printf("key: ratio=%.6g tension=%.6g compression=%.6g force_slope=%.6g dt_s=%.6g beam_every=%d wall_s=%.3f\n", ratio,
               at_end.tension, at_end.compression, slope, sim.soil.dt_s(), sim.beam_every(), wall_s);
   const double f_end = force_curve.empty() ? 0 : force_curve.back()[1];
-  return {0, ratio, at_end.tension, at_end.compression, slope, f_end, f_half};
+  RunResult result{0, ratio, at_end.tension, at_end.compression, slope, f_end, f_half};
+  if constexpr (SoilT::tracks_energy) {
+    const auto e = sim.energy();
+    result.energy_error = std::abs(e.balance_error_j()) / std::max(e.work_in_j(), e.dissipated_j());
+  }
+  return result;
 }
 
 }  // namespace
@@ -328,10 +377,11 @@ int main(int argc, char** argv) {
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
+      else if (key == "--energy") o.energy = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, "
-                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --full");
+                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
@@ -350,7 +400,7 @@ int main(int argc, char** argv) {
                 elements, pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    const auto result = run_scene(o, packing, t0);
+    const auto result = o.energy ? run_scene<TrackedSoil>(o, packing, t0) : run_scene<Soil>(o, packing, t0);
     if (result.exit_code != 0) return result.exit_code;
     if (o.check_error) {
       // the finest settings of bench/coupled_accuracy.sh: half the step, the pipe every step
@@ -362,7 +412,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(fine.out);
       std::printf("\n--check-error: the same scene and packing at %.3g of the stable limit with the pipe every step (into %s)\n",
                   fine.dt_fraction, fine.out.c_str());
-      const auto ref = run_scene(fine, packing, std::chrono::steady_clock::now());
+      const auto ref = run_scene<Soil>(fine, packing, std::chrono::steady_clock::now());
       if (ref.exit_code != 0) return ref.exit_code;
       auto rel = [](double a, double b) { return 100.0 * std::abs(a / b - 1.0); };
       std::printf("\nerror estimate against the finer run:\n%-42s %12s %12s %9s\n", "", "this run", "finer run", "diff %");
@@ -379,6 +429,12 @@ int main(int argc, char** argv) {
       if (!(result.ratio > 1.1 && result.force_at_end > 1.1 * result.force_at_half)) {
         std::fprintf(stderr, "check failed: tension over compression %.3f (needs > 1.1), largest force %.3g N at the slip against %.3g N at half\n",
                      result.ratio, result.force_at_end, result.force_at_half);
+        return 2;
+      }
+      // the energy account closes: its error is the DEM's own (docs/dem.md), about 1 % at 0.2 of the limit
+      if (result.energy_error > 0.02) {
+        std::fprintf(stderr, "check failed: the energy balance is off by %.2f %% of the larger of work in and dissipated (needs < 2 %%)\n",
+                     100.0 * result.energy_error);
         return 2;
       }
     }
