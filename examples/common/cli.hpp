@@ -2,8 +2,8 @@
 // What every example's command line shares: options read one by one, each value checked as it is
 // read (a bad one raises pipedem::input_error naming the option), options kept in a parameter file
 // (`--parameters FILE`, pipedem/io/parameter_file.hpp: each `name value` line reads as `--name value`
-// at that place, so later options override it), the thread count, and the progress line of a
-// packing that settles.
+// at that place, so later options override it), the thread count, the progress line of a
+// packing that settles, and the table of an error estimate against a finer run (--check-error).
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -68,6 +68,29 @@ inline auto settle_progress(double every_s) {
     std::printf("\r  settling: t %.3f s, kinetic %.2e, unbalanced %.3f   ", r.time_s, r.kinetic_energy_ratio, r.unbalanced_force_ratio);
     std::fflush(stdout);
   };
+}
+
+/// One key number of a run and of the same scene run finer (--check-error).
+struct ErrorRow {
+  std::string name;
+  double here = 0, finer = 0;
+};
+
+/// Prints the error estimate: each key number here, in the finer run, and their difference
+/// relative to the finer one [%]. `finer` says what the finer run changed; `same_packing` whether
+/// both ran on one packing (else the packing's scatter is in the differences too).
+inline void print_error_estimate(const std::vector<ErrorRow>& rows, const std::string& finer, bool same_packing = true) {
+  std::printf("\nerror estimate against a finer run (%s):\n%-52s %12s %12s %9s\n", finer.c_str(), "", "this run", "finer run", "diff %");
+  for (const auto& r : rows) {
+    if (r.finer == 0.0)  // no relative difference to a zero (a pipe in compression throughout has no peak tension)
+      std::printf("%-52s %12.4e %12.4e %9s\n", r.name.c_str(), r.here, r.finer, r.here == 0.0 ? "0" : "-");
+    else
+      std::printf("%-52s %12.4e %12.4e %9.3f\n", r.name.c_str(), r.here, r.finer, 100.0 * std::abs(r.here / r.finer - 1.0));
+  }
+  if (same_packing)
+    std::printf("(the packing is the same: the error of the step and the subcycling, not of the grain size; docs/accuracy.md)\n");
+  else
+    std::printf("(the grains settled again at the finer step: the packing's scatter is in these too; docs/accuracy.md)\n");
 }
 
 }  // namespace examples

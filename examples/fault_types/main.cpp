@@ -2,7 +2,8 @@
 // across a vertical, reverse or normal fault, beside the ALA spring baseline of the same scene.
 //
 //   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
-//               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--full] [--batch] [--check]
+//               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
+//               [--beam-every 0] [--full] [--batch] [--check] [--check-error]
 //
 // --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the width to
 // 0.5 m; the ground stays 1 m deep, grains 4 cm, the pipe 0.125 m. --full is the paper's box (14 x
@@ -10,6 +11,8 @@
 // paper's nine cases (vertical, reverse, normal at burial 0.3, 0.6, 0.9 m) one after the other, each
 // in its own folder, and prints their key numbers in one table (batch.csv). --check exits non-zero
 // unless the DEM pipe is compressed (reverse) or stretched (normal, vertical) with a 10 % margin.
+// --check-error runs the case again at half the step with the pipe every step and prints the key
+// numbers' differences (the grains settle again at that step: the packing's scatter is in them).
 // Prints a progress line; writes fault_types.csv (time series), the pipe profiles of DEM and
 // springs, VTK frames of grains and pipe (fault_types.pvd, pipe.pvd) and fault_types.png.
 #include <cstdio>
@@ -35,8 +38,9 @@ using SpringPipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::S
 
 struct Options {
   std::string fault = "reverse", out = "out/fault_types";
-  double scale = 0.2, burial_m = 0.6, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05;
-  bool full = false, batch = false, check = false;
+  double scale = 0.2, burial_m = 0.6, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05, dt_fraction = 0.2;
+  int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
+  bool full = false, batch = false, check = false, check_error = false;
 };
 
 /// Key numbers of one case: the peak |M_y| on each side of the fault and the axial force of
@@ -76,6 +80,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   // while the grains settle (paper 002 sec. 2.4), then phi
   soil.law = {grain_e, grain_nu, 0.0};
   soil.integrator.coefficient = 0.2;  // Yade's usual NewtonIntegrator damping (not in the paper)
+  soil.time_step.recommended_fraction = o.dt_fraction;
   // grains on a jittered lattice, none inside the pipe; about 1.57 x the settled height
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -95,6 +100,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(length, 0, pipe_z), elements, section, hdpe);
   Law surface{grain_e, grain_nu, std::atan(std::tan(coating_f * phi_deg * pi / 180.0)) * 180.0 / pi};  // mu = tan(f phi), eq. 5
   PipeSetup<Pipe, Law, none> setup{model, hdpe, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, surface};
+  setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
   sim.prepare();
   const auto n = sim.soil.particles.size();
@@ -228,15 +234,37 @@ int main(int argc, char** argv) {
       else if (key == "--full") o.full = true;
       else if (key == "--batch") o.batch = true;
       else if (key == "--check") o.check = true;
-      else throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --full, --batch, --check");
+      else if (key == "--check-error") o.check_error = true;
+      else if (key == "--dt-fraction") o.dt_fraction = args.number();
+      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else
+        throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --dt-fraction, --beam-every, "
+                                         "--full, --batch, --check, --check-error");
     }
     if (o.full) {
       o.scale = 1.0;
       o.offset_m = 0.30;
     }
     check::in_range("--scale", o.scale, 0.05, 1.0, "[0.05, 1]");
+    check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     if (!o.batch) {
       const auto r = run_case(o, o.fault, o.burial_m);
+      if (o.check_error) {
+        // the same scene at half the step with the pipe every step; the grains settle again at that
+        // step, so the difference also holds the packing's scatter (docs/accuracy.md)
+        Options fine = o;
+        fine.dt_fraction = 0.5 * o.dt_fraction;
+        fine.beam_every = 1;
+        fine.out = o.out + "/check_error";
+        const auto q = run_case(fine, o.fault, o.burial_m);
+        char what[128];
+        std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
+        examples::print_error_estimate({{"DEM: peak |M_y| on the foot wall [N m]", r.dem.moment_foot_nm, q.dem.moment_foot_nm},
+                                        {"DEM: peak |M_y| on the hanging wall [N m]", r.dem.moment_hanging_nm, q.dem.moment_hanging_nm},
+                                        {"DEM: axial force of largest magnitude [N]", r.dem.axial_n, q.dem.axial_n}},
+                                       what, false);
+      }
       if (o.check) {
         // the direction: reverse compresses the pipe, normal and vertical stretch it (paper 002)
         const double c = -r.dem.axial_min_n, t = r.dem.axial_max_n;

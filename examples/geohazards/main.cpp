@@ -9,10 +9,11 @@
 //
 //   geohazards [--hazard uplift|settlement25|settlement50] [--width 0.15] [--d-min 0.012]
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
-//              [--bond-strength 10000] [--packing FILE] [--out out/geohazards] [--threads N]
-//              [--check] [--full]
+//              [--bond-strength 10000] [--dt-fraction 0.2] [--beam-every 0] [--packing FILE]
+//              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
 //
-// The landslide is on springs only so far (examples/soil_springs).
+// The landslide is on springs only so far (examples/soil_springs). --check-error runs the same
+// packing again at half the step with the pipe every step and prints the key numbers' differences.
 //
 // --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm (about 400,000).
 // --check (uplift) exits
@@ -39,8 +40,10 @@ using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotat
 
 struct Options {
   double width_m = 0.15, d_min_m = 0.012, d_max_m = 0.018, uplift_m = 0.1, speed_mps = 0.5, bond_strength_pa = 1.0e4;
+  double dt_fraction = 0.2;
+  int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/geohazards", hazard = "uplift";
-  bool check = false;
+  bool check = false, check_error = false;
 };
 
 // paper 003's sandbox and silty sand (phi 34.6 deg, c 1210 Pa, bulk density 1631 kg/m^3); its
@@ -126,19 +129,28 @@ double crown_at(const Pipe& pipe, double x) {
   return e;
 }
 
+/// What a run gives: the exit code and the key numbers at the full movement.
+struct RunResult {
+  int exit_code = 0;
+  double tension = 0, compression = 0, s6 = 0, s8 = 0;
+};
+
 /// One hazard on the packing: `amount_m` is the ground's largest movement (for the profiles).
 template <class G>
-int run(const Options& o, const dem::Packing& packing, const G& fault, double amount_m, double settle_s,
-        std::chrono::steady_clock::time_point t0) {
+RunResult run(const Options& o, const dem::Packing& packing, const G& fault, double amount_m, double settle_s,
+              std::chrono::steady_clock::time_point t0) {
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
+  soil.time_step.recommended_fraction = o.dt_fraction;
   Simulator<Soil, Pipe, G> sim(soil);
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + o.uplift_m + 0.05));
   const beam::LinearElastic upvc{pipe_e, 0.38, pipe_density};
   auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(box_length, 0, pipe_z), 30,
                                      beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), upvc);
   Law surface{grain_e, stiffness_ratio, std::atan(std::tan(0.6 * phi_soil * pi / 180.0)) * 180.0 / pi};
-  sim.set_pipe({model, upvc, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::pinned, PipeEnd::pinned}, surface, {}});
+  PipeSetup<Pipe, Law, Rolling> setup{model, upvc, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::pinned, PipeEnd::pinned}, surface, {}};
+  setup.beam_every = o.beam_every;
+  sim.set_pipe(setup);
   sim.prepare();
   std::printf("%zu grains, dt %.3g s, pipe every %d steps\n", sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every());
 
@@ -208,6 +220,7 @@ int run(const Options& o, const dem::Packing& packing, const G& fault, double am
       " title 'paper 003, measured peaks at the full movement'\n";
   if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  RunResult result{0, c.tension, c.compression, crown_at(sim.pipe(), 0.75), crown_at(sim.pipe(), 1.05)};
   if (o.check && uplift) {
     // the direction: tension on the rising side near the fault, above the compression
     double t = 0;
@@ -215,10 +228,24 @@ int run(const Options& o, const dem::Packing& packing, const G& fault, double am
       if (q.x_m > fault_x - 0.05 && q.x_m < fault_x + 0.25) t = std::max(t, q.crown_strain);
     if (!(t > 1.1 * -c.compression)) {
       std::fprintf(stderr, "check failed: crown tension %.3g near the fault on the rising side, compression %.3g\n", t, c.compression);
-      return 2;
+      result.exit_code = 2;
     }
   }
-  return 0;
+  return result;
+}
+
+/// The hazard of the options on the packing.
+RunResult run_hazard(const Options& o, const dem::Packing& packing, std::chrono::steady_clock::time_point t0) {
+  const double settle_s = 0.1;  // the pipe's contacts settle, then the bonds form
+  if (o.hazard == "uplift")
+    return run(o, packing, ground::VerticalDislocation{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}}, o.uplift_m, settle_s, t0);
+  const bool deep = o.hazard == "settlement50";
+  // the paper's fits of the measured base settlement over the central 500 mm (REFERENCES.md),
+  // reached at the same mean rate as the uplift
+  const auto w = deep ? ground::FourierProfile::paper003_50mm(0.75) : ground::FourierProfile::paper003_25mm(0.75);
+  ground::Settlement sink{w, 0.5, 1.0, (deep ? 0.05 : 0.025) / o.speed_mps};
+  sink.start_s = settle_s;
+  return run(o, packing, sink, deep ? 0.04925 : 0.02487, settle_s, t0);
 }
 
 }  // namespace
@@ -241,15 +268,21 @@ int main(int argc, char** argv) {
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
+      else if (key == "--check-error") o.check_error = true;
+      else if (key == "--dt-fraction") o.dt_fraction = args.number();
+      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
       else
-        throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --packing, --out, --threads, --check, --full");
+        throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
+                                         "--beam-every, --packing, --out, --threads, --check, --check-error, --full");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50")
       throw input_error("--hazard", o.hazard, "uplift, settlement25 or settlement50");
     check::positive("--uplift", o.uplift_m);
     check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
     check::non_negative("--bond-strength", o.bond_strength_pa);
+    check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     if (!(o.d_max_m >= o.d_min_m && o.d_min_m > 0.002)) throw input_error("--d-min, --d-max", o.d_min_m, "0.002 < d_min <= d_max");
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     std::filesystem::create_directories(o.out);
@@ -260,16 +293,23 @@ int main(int argc, char** argv) {
                 pipe_t, pipe_e / 1e9, pipe_z, soil_height - pipe_z, fault_x, 1e3 * o.uplift_m, o.speed_mps);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    const double settle_s = 0.1;  // the pipe's contacts settle, then the bonds form
-    if (o.hazard == "uplift")
-      return run(o, packing, ground::VerticalDislocation{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}}, o.uplift_m, settle_s, t0);
-    const bool deep = o.hazard == "settlement50";
-    // the paper's fits of the measured base settlement over the central 500 mm (REFERENCES.md),
-    // reached at the same mean rate as the uplift
-    const auto w = deep ? ground::FourierProfile::paper003_50mm(0.75) : ground::FourierProfile::paper003_25mm(0.75);
-    ground::Settlement sink{w, 0.5, 1.0, (deep ? 0.05 : 0.025) / o.speed_mps};
-    sink.start_s = settle_s;
-    return run(o, packing, sink, deep ? 0.04925 : 0.02487, settle_s, t0);
+    const auto r = run_hazard(o, packing, t0);
+    if (r.exit_code != 0 || !o.check_error) return r.exit_code;
+    // the same packing at half the step with the pipe every step
+    Options fine = o;
+    fine.dt_fraction = 0.5 * o.dt_fraction;
+    fine.beam_every = 1;
+    fine.check = false;
+    fine.out = o.out + "/check_error";
+    std::filesystem::create_directories(fine.out);
+    const auto q = run_hazard(fine, packing, std::chrono::steady_clock::now());
+    char what[96];
+    std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
+    examples::print_error_estimate({{"peak crown tension", r.tension, q.tension},
+                                    {"peak crown compression", r.compression, q.compression},
+                                    {"crown strain at S6 (x 0.75 m)", r.s6, q.s6},
+                                    {"crown strain at S8 (x 1.05 m)", r.s8, q.s8}},
+                                   what);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -4,8 +4,11 @@
 //
 //   reverse_fault [--dip 61|45|both] [--length 2.4] [--width 0.5] [--height 0.8] [--burial 0.4]
 //                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
-//                 [--rolling 0.5] [--step-fraction 0.4] [--packing FILE] [--out out/reverse_fault]
-//                 [--threads N] [--check] [--full]
+//                 [--rolling 0.5] [--step-fraction 0.4] [--beam-every 0] [--packing FILE]
+//                 [--out out/reverse_fault] [--threads N] [--check] [--check-error] [--full]
+//
+// --check-error runs the same packing again at half the step with the pipe every step and prints
+// the peak strains' differences (an estimate of the step's and the subcycling's error).
 //
 // --full is the paper's ground, 12 m x 0.8 m x 2 m of 2-6 cm grains (the particle count follows
 // from the porosity, about 0.3 M; the paper's 3.14 M do not fit), 100 elements of 12 cm, burial
@@ -44,8 +47,9 @@ struct Options {
   std::vector<double> dips{61.0, 45.0}, offsets_m{0.1, 0.2};
   double length_m = 2.4, width_m = 0.5, height_m = 0.8, burial_m = 0.4;
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
+  int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";
-  bool check = false;
+  bool check = false, check_error = false;
 };
 
 // paper 000, table 1 (grains) and table 2 (pipe); grain density not given: 2650 kg/m^3 (REFERENCES.md)
@@ -140,6 +144,7 @@ std::map<double, Peaks> run_dip(const Options& o, const dem::Packing& packing, d
   auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(o.length_m, 0, pipe_z), elements, section, beam::LinearElastic{steel.young_modulus_pa, 0.3, steel.density_kgm3});
   PipeSetup<Pipe, Law, Rolling> setup{model, steel, beam::Newmark{0.5, 0.25, rayleigh_alpha, rayleigh_beta},
                                       {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
+  setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
   sim.prepare();
   std::printf("dip %.0f deg: %zu grains, pipe %d elements of %.2f m at depth %.2f m, dt %.3g s (%.2f of the limit), pipe every %d steps\n",
@@ -209,20 +214,24 @@ int main(int argc, char** argv) {
       else if (key == "--grain-density") o.grain_density = args.number();
       else if (key == "--rolling") o.rolling = args.number();
       else if (key == "--step-fraction") o.step_fraction = args.number();
+      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
+      else if (key == "--check-error") o.check_error = true;
       else if (key == "--full") {
         o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
       } else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
-                                         "--rolling, --step-fraction, --packing, --out, --threads, --check, --full");
+                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --full");
     }
     for (double d : o.dips)
       if (!(d > 0.0 && d <= 90.0)) throw input_error("--dip", d, "(0, 90] deg");
     if (o.offsets_m.empty()) throw input_error("--offsets", "empty", "a list of offsets in m");
     std::sort(o.offsets_m.begin(), o.offsets_m.end());
+    check::in_range("--step-fraction", o.step_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::positive("--offsets", o.offsets_m.front());
     if (!(o.burial_m > 0.5 * pipe_do && o.burial_m < o.height_m - 0.5 * pipe_do - 2 * o.d_max_m))
       throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the pipe radius and two grains");
@@ -263,6 +272,29 @@ int main(int argc, char** argv) {
     plot << "\n";
     if (!io::run_gnuplot(o.out + "/reverse_fault.plt", plot.str())) std::printf("(gnuplot missing: reverse_fault.plt left for later)\n");
     std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (o.check_error) {
+      // the same packing at half the step with the pipe every step (bench/coupled_accuracy.sh's finest)
+      Options fine = o;
+      fine.step_fraction = 0.5 * o.step_fraction;
+      fine.beam_every = 1;
+      fine.out = o.out + "/check_error";
+      std::filesystem::create_directories(fine.out);
+      std::vector<examples::ErrorRow> rows;
+      for (double dip : o.dips) {
+        const auto finer = run_dip(fine, packing, dip);
+        for (const auto& [off, p] : result[dip]) {
+          const auto& q = finer.at(off);
+          char name[96];
+          std::snprintf(name, sizeof name, "dip %.0f, offset %.2f m: peak compression", dip, off);
+          rows.push_back({name, p.compression, q.compression});
+          std::snprintf(name, sizeof name, "dip %.0f, offset %.2f m: peak tension", dip, off);
+          rows.push_back({name, p.tension, q.tension});
+        }
+      }
+      char what[96];
+      std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.step_fraction);
+      examples::print_error_estimate(rows, what);
+    }
     if (o.check && !ok) {
       std::fprintf(stderr, "check failed: the 45 deg fault must compress the pipe at least 10 %% more than the 61 deg one, on the foot wall\n");
       return 2;
