@@ -52,7 +52,7 @@ using Rolling = contact::IwashitaOdaRolling;
 using Soil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>>;
 using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
 using Sim = Simulator<Soil, Pipe, ground::StrikeSlip>;
-// --energy: the same soil with its energy account (dem::TrackEnergy; about 1.4x the DEM's cost)
+// --energy: the same soil with its energy account (dem::TrackEnergy; about 1.8x the DEM's cost)
 using TrackedSoil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>, dem::TrackEnergy>;
 // deposition only: the same springs without dashpots, local damping instead (the state at rest
 // matters, not how it got there)

@@ -57,10 +57,11 @@ struct ShearEnergy {
 struct ContactEnergy {
   Mat3X dashpot_n, dashpot_nm, slider_n, slider_nm, rolling_slider_nm;
   VecX stored_j, released_j, rolling_released_j;
-  void resize(Eigen::Index contacts, Eigen::Index torque_columns) {
+  void resize(Eigen::Index contacts, Eigen::Index torque_columns, bool rolling) {
     dashpot_n.resize(3, contacts);
     slider_n.resize(3, contacts);
-    for (Mat3X* m : {&dashpot_nm, &slider_nm, &rolling_slider_nm}) m->resize(3, torque_columns);
+    for (Mat3X* m : {&dashpot_nm, &slider_nm}) m->resize(3, torque_columns);
+    if (rolling) rolling_slider_nm.resize(3, torque_columns);
     for (VecX* v : {&stored_j, &released_j, &rolling_released_j}) v->resize(contacts);
   }
 };
@@ -127,6 +128,9 @@ class Soil {
   static constexpr bool has_periodic = !is_none_v<Periodic>;
   static constexpr bool tracks_energy = !is_none_v<Energy>;
   static_assert(!(tracks_energy && has_cohesion), "TrackEnergy does not yet account a bond's energy: use it without Cohesion");
+  /// Whether the integrator may change the forces before the closing kick (local damping does;
+  /// plain velocity Verlet does not, and the energy account then skips looking).
+  static constexpr bool integrator_changes_forces = !std::is_same_v<Integrator, integrate::VelocityVerlet>;
   using law_type = Law;
   using rolling_type = Rolling;
   using integrator_type = Integrator;
@@ -271,15 +275,19 @@ class Soil {
     add_forces(particles);
     if constexpr (tracks_energy) {
       energy_after_external();
-      energy_.removed_n = particles.force_n;  // what the integrator may change (local damping)
-      energy_.removed_nm = particles.torque_nm;
+      if constexpr (integrator_changes_forces) {
+        energy_.removed_n = particles.force_n;  // what the integrator changes (local damping)
+        energy_.removed_nm = particles.torque_nm;
+      }
       energy_.half_velocity_mps = particles.velocity_mps;
       energy_.half_spin_radps = particles.spin_radps;
     }
     integrator.second_half(particles, dt);
     if constexpr (tracks_energy) {
-      energy_.removed_n -= particles.force_n;
-      energy_.removed_nm -= particles.torque_nm;
+      if constexpr (integrator_changes_forces) {
+        energy_.removed_n -= particles.force_n;
+        energy_.removed_nm -= particles.torque_nm;
+      }
       // the closing half kick v^{n-1/2} -> v^n, and the v^n part of the opening one to come (energy()
       // takes that part out again until the kick is done)
       energy_kick_work(0.25 * dt, [&](Eigen::Index i) {
@@ -742,8 +750,10 @@ class Soil {
       e.slider_n.col(qi) = r.force.slider_n;
       e.slider_nm.col(2 * qi) = -li * ts;
       e.slider_nm.col(2 * qi + 1) = -lj * ts;
-      e.rolling_slider_nm.col(2 * qi) = r.rolling_slider_nm;
-      e.rolling_slider_nm.col(2 * qi + 1) = -r.rolling_slider_nm;
+      if constexpr (has_rolling) {
+        e.rolling_slider_nm.col(2 * qi) = r.rolling_slider_nm;
+        e.rolling_slider_nm.col(2 * qi + 1) = -r.rolling_slider_nm;
+      }
       e.stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
       e.released_j[qi] = r.force.released_j;
       e.rolling_released_j[qi] = r.rolling_released_j;
@@ -760,7 +770,7 @@ class Soil {
     for (const Eigen::Index t : {torque_i, torque_j}) {
       e.dashpot_nm.col(t).setZero();
       e.slider_nm.col(t).setZero();
-      e.rolling_slider_nm.col(t).setZero();
+      if constexpr (has_rolling) e.rolling_slider_nm.col(t).setZero();
     }
     e.stored_j[q] = 0.0;
     e.released_j[q] = h.energy.tangential_j;
@@ -800,7 +810,7 @@ class Soil {
       e.dashpot_nm.col(qi) = -li * t.normal.cross(r.force.dashpot_n) + r.rolling_dashpot_nm;
       e.slider_n.col(qi) = r.force.slider_n;
       e.slider_nm.col(qi) = -li * t.normal.cross(r.force.slider_n);
-      e.rolling_slider_nm.col(qi) = r.rolling_slider_nm;
+      if constexpr (has_rolling) e.rolling_slider_nm.col(qi) = r.rolling_slider_nm;
       e.stored_j[qi] = r.force.stored_j + r.rolling_stored_j;
       e.released_j[qi] = r.force.released_j;
       e.rolling_released_j[qi] = r.rolling_released_j;
@@ -854,10 +864,10 @@ class Soil {
   {
     const auto np = static_cast<Eigen::Index>(pp_.size()), nw = static_cast<Eigen::Index>(wp_.size());
     const auto n = static_cast<Eigen::Index>(particles.size());
-    energy_.pairs.resize(np, 2 * np);
-    energy_.walls.resize(nw, nw);
-    for (Mat3X* m : {&energy_.dashpot_n, &energy_.dashpot_nm, &energy_.slider_n, &energy_.slider_nm, &energy_.rolling_slider_nm})
-      m->resize(3, n);
+    energy_.pairs.resize(np, 2 * np, has_rolling);
+    energy_.walls.resize(nw, nw, has_rolling);
+    for (Mat3X* m : {&energy_.dashpot_n, &energy_.dashpot_nm, &energy_.slider_n, &energy_.slider_nm}) m->resize(3, n);
+    if constexpr (has_rolling) energy_.rolling_slider_nm.resize(3, n);
   }
 
   /// Particle k's non-conservative forces and torques, summed in the gather table's order.
@@ -875,7 +885,7 @@ class Soil {
       fs += sign * ep.slider_n.col(q);
       td += ep.dashpot_nm.col(t);
       ts += ep.slider_nm.col(t);
-      tr += ep.rolling_slider_nm.col(t);
+      if constexpr (has_rolling) tr += ep.rolling_slider_nm.col(t);
     }
     for (std::uint32_t g = wp_.gather_offsets[k]; g < wp_.gather_offsets[k + 1]; ++g) {
       const auto q = static_cast<Eigen::Index>(wp_.gather_entries[g] >> 1);
@@ -883,14 +893,14 @@ class Soil {
       fs += ew.slider_n.col(q);
       td += ew.dashpot_nm.col(q);
       ts += ew.slider_nm.col(q);
-      tr += ew.rolling_slider_nm.col(q);
+      if constexpr (has_rolling) tr += ew.rolling_slider_nm.col(q);
     }
     const auto i = static_cast<Eigen::Index>(k);
     energy_.dashpot_n.col(i) = fd;
     energy_.dashpot_nm.col(i) = td;
     energy_.slider_n.col(i) = fs;
     energy_.slider_nm.col(i) = ts;
-    energy_.rolling_slider_nm.col(i) = tr;
+    if constexpr (has_rolling) energy_.rolling_slider_nm.col(i) = tr;
   }
 
   /// Springs' energy now, what the sliding springs gave up, and the moving walls' work over
@@ -942,9 +952,13 @@ class Soil {
   {
     const auto& e = energy_;
     Powers p;
-    p << e.dashpot_n.col(i).dot(v) + e.dashpot_nm.col(i).dot(w), e.slider_n.col(i).dot(v) + e.slider_nm.col(i).dot(w),
-        e.rolling_slider_nm.col(i).dot(w), e.external_n.col(i).dot(v) + e.external_nm.col(i).dot(w),
-        e.removed_n.col(i).dot(v) + e.removed_nm.col(i).dot(w);
+    p[0] = e.dashpot_n.col(i).dot(v) + e.dashpot_nm.col(i).dot(w);
+    p[1] = e.slider_n.col(i).dot(v) + e.slider_nm.col(i).dot(w);
+    p[2] = 0.0;
+    if constexpr (has_rolling) p[2] = e.rolling_slider_nm.col(i).dot(w);
+    p[3] = e.external_n.col(i).dot(v) + e.external_nm.col(i).dot(w);
+    p[4] = 0.0;
+    if constexpr (integrator_changes_forces) p[4] = e.removed_n.col(i).dot(v) + e.removed_nm.col(i).dot(w);
     return p;
   }
 
