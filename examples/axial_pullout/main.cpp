@@ -361,14 +361,12 @@ int main(int argc, char** argv) {
       std::printf("\n--check-error: the same packing at %.3g of the stable limit with the pipe every step (into %s)\n", fine.dt_fraction,
                   fine.out.c_str());
       const auto ref = run_scene(fine, packing, std::chrono::steady_clock::now());
-      auto diff = [](double a, double b) { return 100.0 * std::abs(a / b - 1.0); };
-      std::printf("\nerror estimate against the finer run:\n%-34s %10s %10s %8s\n", "", "this run", "finer run", "diff %");
-      std::printf("%-34s %10.4f %10.4f %8.2f\n", "peak F'_A", result.peak, ref.peak, diff(result.peak, ref.peak));
-      std::printf("%-34s %10.1f %10.1f %8.2f\n", "displacement at the peak, mm", 1e3 * result.peak_at_m, 1e3 * ref.peak_at_m,
-                  diff(result.peak_at_m, ref.peak_at_m));
-      std::printf("%-34s %10.4f %10.4f %8.2f\n", "post-peak F'_A (last fifth)", result.post_peak, ref.post_peak,
-                  diff(result.post_peak, ref.post_peak));
-      std::printf("(the packing is the same: the error of the step and the subcycling, not of the grain size)\n");
+      char what[96];
+      std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
+      examples::print_error_estimate({{"peak F'_A", result.peak, ref.peak},
+                                      {"displacement at the peak [m]", result.peak_at_m, ref.peak_at_m},
+                                      {"post-peak F'_A (last fifth)", result.post_peak, ref.post_peak}},
+                                     what);
     }
     if (o.check && !(result.peak > 1.1 * result.asce)) {
       std::fprintf(stderr, "check failed: peak F'_A %.3f is not 10 %% above the ASCE value %.3f\n", result.peak, result.asce);

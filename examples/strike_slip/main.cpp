@@ -414,15 +414,13 @@ int main(int argc, char** argv) {
                   fine.dt_fraction, fine.out.c_str());
       const auto ref = run_scene<Soil>(fine, packing, std::chrono::steady_clock::now());
       if (ref.exit_code != 0) return ref.exit_code;
-      auto rel = [](double a, double b) { return 100.0 * std::abs(a / b - 1.0); };
-      std::printf("\nerror estimate against the finer run:\n%-42s %12s %12s %9s\n", "", "this run", "finer run", "diff %");
-      std::printf("%-42s %12.4f %12.4f %9.3f\n", "tension over compression", result.ratio, ref.ratio, rel(result.ratio, ref.ratio));
-      std::printf("%-42s %12.4e %12.4e %9.3f\n", "peak tensile strain at the full slip", result.tension, ref.tension, rel(result.tension, ref.tension));
-      std::printf("%-42s %12.4e %12.4e %9.3f\n", "peak compressive strain at the full slip", result.compression, ref.compression,
-                  rel(result.compression, ref.compression));
-      std::printf("%-42s %12.2f %12.2f %9.1f\n", "largest node force against slip, N/m", result.force_slope, ref.force_slope,
-                  rel(result.force_slope, ref.force_slope));
-      std::printf("(the packing is the same: this is the error of the step and the subcycling, not of the grain size; docs/accuracy.md)\n");
+      char what[96];
+      std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
+      examples::print_error_estimate({{"tension over compression", result.ratio, ref.ratio},
+                                      {"peak tensile strain at the full slip", result.tension, ref.tension},
+                                      {"peak compressive strain at the full slip", result.compression, ref.compression},
+                                      {"largest node force against slip [N/m]", result.force_slope, ref.force_slope}},
+                                     what);
     }
     if (o.check) {
       // tension at least 10 % above compression; the force grows
