@@ -17,6 +17,21 @@ const LinearElastic hdpe{1.0e9, 0.46, 950.0};
 const double ei = 1.0e9 * hdpe_section.second_moment_m4();
 using StaticPipe = Pipe<EulerBernoulli, LinearElastic, SmallDisplacement, Static>;
 
+/// A rigid (steel) pipe 2 m long, 20 elements, both ends pulled 20 mm along +x at 10 mm/s
+/// through the given springs; the axial force is the ends' reactions.
+constexpr double pulled_length_m = 2.0, pull_rate_mps = 0.01;
+template <class Springs>
+Simulator<Springs, StaticPipe, ground::AxialMovement> pulled_pipe(const Springs& springs) {
+  const LinearElastic steel{2e11, 0.3, 7850};
+  auto m = Model::straight(Vec3::Zero(), Vec3(pulled_length_m, 0, 0), 20, AnnularSection::from_diameters(0.1778, 0.1690), steel);
+  return Simulator<Springs, StaticPipe, ground::AxialMovement>(springs, m, steel, ground::AxialMovement{{pull_rate_mps, 0.02}},
+                                                               {PipeEnd::pinned, PipeEnd::pinned});
+}
+template <class Sim>
+double pull_force_n(const Sim& sim) {
+  return sim.pipe().reactions()[Model::dof(0, 0)] + sim.pipe().reactions()[Model::dof(20, 0)];
+}
+
 TEST_CASE("an infinite pipe on linear springs under a point load: w0 = P lambda / (2k), M0 = P / (4 lambda)") {
   const double k = 1e6, lambda = std::pow(k / (4 * ei), 0.25), l = 24.0 / lambda, p = 1000.0;
   const int n = 600;
@@ -65,20 +80,15 @@ TEST_CASE("strike-slip across an elastic pipe on linear springs: two semi-infini
 }
 
 TEST_CASE("a rigid pipe pulled through perfectly plastic axial springs carries T_u L at full slip") {
-  const double l = 2.0, tu = 1500.0;
-  auto m = Model::straight(Vec3::Zero(), Vec3(l, 0, 0), 20, AnnularSection::from_diameters(0.1778, 0.1690),
-                           LinearElastic{2e11, 0.3, 7850});
+  const double l = pulled_length_m, tu = 1500.0;
   soil::Springs s = soil::Springs::linear(1e6);
   s.per_length.axial = soil::SpringCapacity::from_yield(tu, 0.003);
-  const ground::AxialMovement pull{{0.01, 0.02}};  // both ends pulled 20 mm along +x
-  Simulator<soil::Springs, StaticPipe, ground::AxialMovement> sim(s, m, LinearElastic{2e11, 0.3, 7850}, pull,
-                                                                   {PipeEnd::pinned, PipeEnd::pinned});
+  auto sim = pulled_pipe(s);
   double first_slip = 0;
   sim.run(0.05, [&](const auto& sm) {
-    const double force = sm.pipe().reactions()[Model::dof(0, 0)] + sm.pipe().reactions()[Model::dof(20, 0)];
-    if (first_slip == 0 && force >= 0.999999 * tu * l) first_slip = sm.time_s() * 0.01;
+    if (first_slip == 0 && pull_force_n(sm) >= 0.999999 * tu * l) first_slip = sm.time_s() * pull_rate_mps;
   });
-  const double force = sim.pipe().reactions()[Model::dof(0, 0)] + sim.pipe().reactions()[Model::dof(20, 0)];
+  const double force = pull_force_n(sim);
   CHECK(force == doctest::Approx(tu * l).epsilon(1e-9));
   CHECK(first_slip == doctest::Approx(0.003).epsilon(0.2));  // slips once the pull passes the 3 mm yield
 }
@@ -162,7 +172,6 @@ TEST_CASE("the spring baseline dynamic: a Newmark pipe on springs under a slow s
 namespace springs_test_hyperbolic {
 using namespace pipedem;
 using namespace pipedem::beam;
-using StaticPipe = Pipe<EulerBernoulli, LinearElastic, SmallDisplacement, Static>;
 
 TEST_CASE("the hyperbolic spring: first loading on R = d / (1/k + d/R_u) in any increments, unloading along k") {
   const double k = 1000.0, cap = 5.0, km = 4000.0, capm = 40.0;
@@ -199,19 +208,14 @@ TEST_CASE("the hyperbolic spring: first loading on R = d / (1/k + d/R_u) in any 
 }
 
 TEST_CASE("a rigid pipe pulled through hyperbolic axial springs: the force follows L d / (1/k + d/T_u)") {
-  const double l = 2.0, tu = 1500.0, k = tu / 0.003;
-  auto m = Model::straight(Vec3::Zero(), Vec3(l, 0, 0), 20, AnnularSection::from_diameters(0.1778, 0.1690),
-                           LinearElastic{2e11, 0.3, 7850});
+  const double l = springs_test::pulled_length_m, tu = 1500.0, k = tu / 0.003;
   soil::HyperbolicSprings s = soil::HyperbolicSprings::linear(1e6);
   s.per_length.axial = soil::SpringCapacity{k, tu};
-  const ground::AxialMovement pull{{0.01, 0.02}};  // both ends pulled 20 mm along +x
-  Simulator<soil::HyperbolicSprings, StaticPipe, ground::AxialMovement> sim(s, m, LinearElastic{2e11, 0.3, 7850}, pull,
-                                                                             {PipeEnd::pinned, PipeEnd::pinned});
+  auto sim = springs_test::pulled_pipe(s);
   double worst = 0.0;
   sim.run(0.05, [&](const auto& sm) {
-    const double force = sm.pipe().reactions()[Model::dof(0, 0)] + sm.pipe().reactions()[Model::dof(20, 0)];
-    const double slip = 0.01 * sm.time_s();
-    worst = std::max(worst, std::abs(force - l * slip / (1.0 / k + slip / tu)) / (tu * l));
+    const double slip = springs_test::pull_rate_mps * sm.time_s();
+    worst = std::max(worst, std::abs(springs_test::pull_force_n(sm) - l * slip / (1.0 / k + slip / tu)) / (tu * l));
   });
   CAPTURE(worst);
   CHECK(worst < 1e-3);  // 5e-5 measured: the steel pipe's own stretch (the ends are pulled, the middle lags)

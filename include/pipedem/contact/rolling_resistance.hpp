@@ -32,10 +32,6 @@ PIPEDEM_INLINE Vec3 rolling_moment(double kr, double cr, double cap_nm, const Co
   return m;
 }
 
-}  // namespace pipedem::contact
-
-namespace pipedem::contact {
-
 /// \brief A rolling moment split for an energy account: the moment on body i, its dashpot part,
 /// the slider's part (while the cap holds it: the whole moment, as for the tangential slider),
 /// the spring's energy after the evaluation and what it gave up while sliding.
