@@ -72,6 +72,8 @@ class Pipe {
                            local_axes(model_.nodes_m.col(el[0]), model_.nodes_m.col(el[1]))});
       elements_.emplace_back(model_.section, material, model_.material.shear_modulus_pa(), geometry_.back().length_m);
     }
+    element_force_.resize(elements_.size());
+    element_tangent_.resize(elements_.size());
     u_ = v_ = a_ = reaction_ = f_int_ = load_ = committed_f_int_ = Eigen::VectorXd::Zero(n);
     rotation_.assign(model_.nodes(), Mat3::Identity());
     const double time0 = 0.0;
@@ -160,19 +162,27 @@ class Pipe {
 
  private:
   /// Internal forces and tangent at (u, rotations), springs included.
+  /// Each element responds on its own (in parallel when there are enough of them: a fibre
+  /// element's sections are most of a pipe step), and the responses are summed in element order,
+  /// so the result has the same bits for any thread count.
   void assemble(const Eigen::VectorXd& u, const std::vector<Mat3>& rot, Eigen::VectorXd& fint, PatternMatrix& k) {
+    const auto count = static_cast<std::ptrdiff_t>(elements_.size());
+#pragma omp parallel for schedule(static) if (count >= parallel_elements)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+      const auto e = static_cast<std::size_t>(i);
+      const auto& el = model_.elements[e];
+      Vec12 d;
+      d.segment<6>(0) = u.segment<6>(Model::dof(el[0], 0));
+      d.segment<6>(6) = u.segment<6>(Model::dof(el[1], 0));
+      Kinematics::respond(elements_[e], geometry_[e], d, rot[el[0]], rot[el[1]], element_force_[e], element_tangent_[e]);
+    }
     fint.setZero();
     k.set_zero();
     for (std::size_t e = 0; e < elements_.size(); ++e) {
       const auto& el = model_.elements[e];
-      Vec12 d, fe;
-      Mat12 ke;
-      d.segment<6>(0) = u.segment<6>(Model::dof(el[0], 0));
-      d.segment<6>(6) = u.segment<6>(Model::dof(el[1], 0));
-      Kinematics::respond(elements_[e], geometry_[e], d, rot[el[0]], rot[el[1]], fe, ke);
-      fint.segment<6>(Model::dof(el[0], 0)) += fe.segment<6>(0);
-      fint.segment<6>(Model::dof(el[1], 0)) += fe.segment<6>(6);
-      k.add_element(e, ke);
+      fint.segment<6>(Model::dof(el[0], 0)) += element_force_[e].segment<6>(0);
+      fint.segment<6>(Model::dof(el[1], 0)) += element_force_[e].segment<6>(6);
+      k.add_element(e, element_tangent_[e]);
     }
     for (const auto& s : model_.springs) {
       const auto g = Model::dof(s.node, s.dof);
@@ -350,6 +360,9 @@ class Pipe {
   PipeEnergy energy_{};
   std::vector<ElementGeometry> geometry_;
   std::vector<element_type> elements_;
+  std::vector<Vec12> element_force_;  // each element's response in the last assembly
+  std::vector<Mat12> element_tangent_;
+  static constexpr std::ptrdiff_t parallel_elements = 8;  // fewer: a parallel region costs more than it saves
   PatternMatrix k_, m_, c_;
   std::unique_ptr<FreeDofSolver<Kinematics::symmetric_tangent>> solve_;
   Eigen::VectorXd u_, v_, a_, reaction_, f_int_, inv_mass_, load_, committed_f_int_;
