@@ -393,11 +393,13 @@ class Simulator {
                                                                : pi * 2.0 * state_.radius_m * l / (pi * rmean * rmean);
       const contact::Coefficients k = contacts_.law.time_step_coefficients(rmean, state_.radius_m, 1.0 / (p.size() ? p.mass_kg.mean() : 1.0), 0.0);
       const double node_mass = s.model.material.density_kgm3 * s.model.section.area_m2() * l;
-      // the pipe sees its loads a beam step late: keep that step below a tenth of the period of a
-      // node on its contact springs (more would feed back energy)
+      // the pipe sees its loads a beam step late, which feeds energy in at first order in that
+      // step: keep it below a fiftieth of the period of a node on its contact springs (a tenth
+      // cost 1.2 % of the energy through paper 001's soft pipe and 1.8 % of its strike-slip
+      // scene's peak strains; a fiftieth 0.25 % and 0.3 %, for no measurable time: docs/accuracy.md)
       const double contact_period = 2.0 * pi * std::sqrt(node_mass / (per_node * k.kn_tangent));
       int every = s.beam_every;
-      if (every <= 0) every = std::clamp(static_cast<int>(0.1 * contact_period / dt), 1, 1000);
+      if (every <= 0) every = std::clamp(static_cast<int>(0.02 * contact_period / dt), 1, 1000);
       if constexpr (!PipeSlot::solver_type::implicit) {
         const double stable = pipe_->stable_step_s();
         every = std::min(every, std::max(1, static_cast<int>(stable / dt)));

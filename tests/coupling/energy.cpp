@@ -53,10 +53,10 @@ Outcome drop_on_pipe(const Law& surface, int beam_every, double fraction = 0.2) 
 
 TEST_CASE("grains on an elastic pipe: soil and pipe accounts close, lossless pipe contacts make almost no energy") {
   const Law lossless{.normal_stiffness_npm = 1e4, .tangential_stiffness_npm = 5e3, .friction_coefficient = 0.0};
-  for (const int every : {1, 0}) {  // the pipe every step, and every beam_every steps as chosen
+  for (const int every : {1, 2, 0}) {  // the pipe every step, every 2, and every beam_every steps as chosen (1 here)
     const auto o = drop_on_pipe(lossless, every);
     const auto& e = o.e;
-    MESSAGE("pipe every " << std::string(every ? "1" : "auto") << " steps: " << o.most_contacts << " pipe contacts at most; soil dissipated "
+    MESSAGE("pipe every " << (every ? std::to_string(every) : std::string("auto")) << " steps: " << o.most_contacts << " pipe contacts at most; soil dissipated "
                           << e.soil.dissipated_j() << " J, balance error " << e.soil.balance_error_j() << "; pipe load work " << e.pipe.load_work_j
                           << ", internal " << e.pipe.internal_work_j << ", kinetic " << e.pipe.kinetic_j << ", balance error "
                           << e.pipe.balance_error_j() << "; pipe contacts: largest work exchanged " << o.exchanged_j << ", dissipated "
@@ -68,9 +68,10 @@ TEST_CASE("grains on an elastic pipe: soil and pipe accounts close, lossless pip
     CHECK(std::abs(e.pipe.balance_error_j()) < 1e-6 * std::abs(e.pipe.load_work_j));
     CHECK(e.pipe.internal_work_j > 0.0);
     CHECK(e.pipe_contacts_dissipated_j() == 0.0);  // no dashpot, no friction
-    // every step: the contact sees a straight chord, the loads go through Hermite shapes (3 %);
-    // subcycled: the pipe answers a beam step late, and the coupling makes energy (docs/coupling.md)
-    CHECK(std::abs(e.coupling_error_j()) < (every == 1 ? 0.05 : 0.2) * o.exchanged_j);
+    // every step: the contacts see the bent centreline the loads' Hermite shapes imply (0.04 %;
+    // against the straight chord it was 3 %); every 2: the pipe answers a beam step late, and the
+    // coupling makes energy (11 %, docs/coupling.md)
+    CHECK(std::abs(e.coupling_error_j()) < (every == 2 ? 0.2 : 0.01) * o.exchanged_j);
   }
 }
 

@@ -186,13 +186,13 @@ TEST_CASE("paper 001's contrast: kn = 1e2 N/m, rolling spring 30 N m/rad, pipe a
     paper001<beam::Pipe<EulerBernoulli, LinearElastic, beam::SmallDisplacement, beam::Newmark>>(1e7, 0.005, fraction);
 }
 TEST_CASE("paper 001's extreme soft pipe at 1e4 Pa (as printed), corotational" * doctest::test_suite("slow")) {
-  // The pipe sags like a string, and the chosen subcycling (a pipe step every 489 DEM steps: a
-  // tenth of a node's period on its contact springs) costs energy here: the pipe answers its loads
-  // late while it moves fast. Measured: 1.6 % at the chosen ratio, 0.62 % every 100 steps, 0.39 %
-  // every 10, 0.37 % every step (the same at 0.9 of the step, 1.5 % at the chosen ratio).
+  // The pipe sags like a string, and the subcycling costs energy here: the pipe answers its loads
+  // a pipe step late while it moves fast. Measured: 0.61 % at the chosen ratio (a pipe step every
+  // 97 DEM steps: a fiftieth of a node's period on its contact springs), 0.39 % every 10, 0.37 %
+  // every step; 1.6 % at a tenth of that period (489), the ratio chosen before.
   using P = beam::Pipe<EulerBernoulli, LinearElastic, beam::Corotational, beam::Newmark>;
   for (const double fraction : {0.2, 0.9}) {
-    const double chosen = paper001<P>(1e4, 0.1, fraction, 8, 0.03);
+    const double chosen = paper001<P>(1e4, 0.1, fraction, 8);
     const double every10 = paper001<P>(1e4, 0.1, fraction, 8, 0.01, 10);
     CHECK(every10 < chosen);
   }
