@@ -10,7 +10,12 @@
 //                 [--porosity 0.41]
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
-//                 [--threads N] [--check] [--check-error] [--full]
+//                 [--threads N] [--check] [--check-error] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
+//
+// --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
+// SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
+// 128 + the signal); --resume continues from it with the same options and --packing (the series,
+// the curve and its peak in the resumed run start at the checkpoint: give it another --out).
 //
 // --check-error pulls again on the same packing at half the step with the pipe stepped every DEM
 // step and prints the key numbers' relative differences (this run's error estimate for its
@@ -33,6 +38,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 
 
@@ -58,6 +64,7 @@ struct Options {
   int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
   bool check = false, check_error = false;
+  examples::CheckpointOptions checkpoints;
 };
 
 /// wall_friction_deg: 0 while the packing is built (smooth chamber walls, paper 004); during the pull
@@ -199,6 +206,7 @@ std::array<double, 16> radial_pressure(const S& sim, const Options& o) {
 /// What one pull gives: the peak of F'_A, where it was, the post-peak mean and the ASCE value.
 struct RunResult {
   double peak = 0, peak_at_m = 0, post_peak = 0, asce = 0;
+  int exit_code = 0;  ///< 128 + the signal's number when a signal stopped the run
 };
 
 /// The pull on a packing: set-up, the pull with its observers and outputs, the key numbers.
@@ -222,11 +230,13 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   const double asce = (1.0 + k0) / 2.0 * std::tan(asce_delta * pi / 180.0);  // eq. 1 over gamma H pi D L
   std::printf("soil: %zu grains, unit weight %.0f N/m^3 (paper: 16,000), H %.3f m to the springline (H/D %.2f), dt %.3g s, pipe every %d steps\n",
               p.size(), gamma, depth, depth / pipe_d, sim.soil.dt_s(), sim.beam_every());
+  // after H and gamma, which are the soil's before the pull: a resumed run normalises as the first did
+  examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");
 
   io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts", "soil_mean_axial_velocity_mps"});
   io::VtkSeries vtk(o.out, "axial_pullout");
   io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-  double peak = 0, peak_at = 0, next_frame = 0;
+  double peak = 0, peak_at = 0, next_frame = 0.1 * std::ceil(sim.time_s() / 0.1 - 1e-9);
   std::vector<std::array<double, 2>> curve;  // pipe displacement, F'_A
   std::array<double, 16> at_rest{}, at_peak{};
   auto axial_force = [&](const Sim& s) {
@@ -252,10 +262,16 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       series.write();
       next_frame += 0.1;
     }
+    checkpoints.observe(s);
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(start_s + o.pull_m / pull_speed + 1e-9, observe, every, true);
   series.write();
+  if (checkpoints.stopped(sim)) {
+    RunResult stopped;
+    stopped.exit_code = checkpoints.exit_code();
+    return stopped;
+  }
   // post-peak: the mean over the last fifth of the pull
   double post = 0;
   int count = 0;
@@ -295,7 +311,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       "unset multiplot\n";
   if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  return {peak, peak_at, post, asce};
+  return {peak, peak_at, post, asce, 0};
 }
 
 }  // namespace
@@ -327,10 +343,11 @@ int main(int argc, char** argv) {
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
-      } else
+      } else if (o.checkpoints.read(args)) continue;
+      else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
                                          "--porosity, --wall-friction, --preparation, --packing, --dt-fraction, --beam-every, --out, --threads, "
-                                         "--check, --check-error, --full");
+                                         "--check, --check-error, --full, --checkpoint-every, --resume");
     }
     check::positive("--pull", o.pull_m);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
@@ -351,16 +368,19 @@ int main(int argc, char** argv) {
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto result = run_scene(o, packing, t0);
+    if (result.exit_code != 0) return result.exit_code;
     if (o.check_error) {
       // half the step, the pipe every step, the same packing (as strike_slip --check-error)
       Options fine = o;
       fine.dt_fraction = 0.5 * o.dt_fraction;
       fine.beam_every = 1;
       fine.out = o.out + "/check_error";
+      fine.checkpoints = {};
       std::filesystem::create_directories(fine.out);
       std::printf("\n--check-error: the same packing at %.3g of the stable limit with the pipe every step (into %s)\n", fine.dt_fraction,
                   fine.out.c_str());
       const auto ref = run_scene(fine, packing, std::chrono::steady_clock::now());
+      if (ref.exit_code != 0) return ref.exit_code;
       char what[96];
       std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
       examples::print_error_estimate({{"peak F'_A", result.peak, ref.peak},

@@ -4,6 +4,7 @@
 //   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
 //               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
 //               [--beam-every 0] [--full] [--batch] [--check] [--check-error]
+//               [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the width to
 // 0.5 m; the ground stays 1 m deep, grains 4 cm, the pipe 0.125 m. --full is the paper's box (14 x
@@ -15,9 +16,15 @@
 // numbers' differences (the grains settle again at that step: the packing's scatter is in them).
 // Prints a progress line; writes fault_types.csv (time series), the pipe profiles of DEM and
 // springs, VTK frames of grains and pipe (fault_types.pvd, pipe.pvd) and fault_types.png.
+// --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time (each batch case
+// in its own folder); SIGINT or SIGTERM stops the run at the end of a step with that checkpoint and
+// the outputs so far (exit 128 + the signal); --resume continues one case from it with the same
+// options (the grains' start is the same every time; the series and frames of the resumed run
+// start at the checkpoint: give it another --out).
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
 #include <vector>
 #include <filesystem>
@@ -26,6 +33,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 
 namespace {
@@ -41,6 +49,7 @@ struct Options {
   double scale = 0.2, burial_m = 0.6, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05, dt_fraction = 0.2;
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   bool full = false, batch = false, check = false, check_error = false;
+  examples::CheckpointOptions checkpoints;
 };
 
 /// Key numbers of one case: the peak |M_y| on each side of the fault and the axial force of
@@ -64,6 +73,7 @@ struct CaseResult {
   Peaks dem, springs;
   std::size_t grains = 0;
   double wall_s = 0;
+  int exit_code = 0;  ///< 128 + the signal's number when a signal stopped the run
 };
 
 // paper 002 tables 1 and 2; HDPE density not given (950 kg/m^3, REFERENCES.md)
@@ -110,6 +120,8 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
               o.offset_m, o.settle_s, sim.soil.dt_s(), sim.beam_every());
   std::fflush(stdout);
   std::filesystem::create_directories(o.out);
+  examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");
+  const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(0.005 / sim.soil.dt_s()));
   io::CsvTable series(o.out + "/fault_types.csv", {"time_s", "offset_m", "kinetic_energy_j", "pipe_contacts", "max_moment_nm",
                                                    "min_moment_nm", "max_axial_force_n", "min_axial_force_n", "max_pipe_uplift_m"});
   io::VtkSeries vtk(o.out, "fault_types");
@@ -117,14 +129,16 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   const auto mid = static_cast<index_t>(elements / 2), quarter = static_cast<index_t>(elements / 4);
   coupling::NodeHistory node_history(o.out + "/node_force_displacement.csv", {mid - quarter, mid, mid + quarter});
   io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-  double next_vtk = 0.0;
+  double next_vtk = o.vtk_every_s * std::ceil(sim.time_s() / o.vtk_every_s - 1e-9);
   bool friction_on = false;
+  auto switch_friction_on = [&] {
+    sim.soil.law.friction_angle_deg = phi_deg;
+    sim.soil.law.prepare();
+    friction_on = true;
+  };
+  if (examples::observed_since(sim, every, 0.5 * o.settle_s)) switch_friction_on();  // a resumed run past it
   auto observe = [&](const auto& s) {
-    if (!friction_on && s.time_s() >= 0.5 * o.settle_s) {
-      sim.soil.law.friction_angle_deg = phi_deg;
-      sim.soil.law.prepare();
-      friction_on = true;
-    }
+    if (!friction_on && s.time_s() >= 0.5 * o.settle_s) switch_friction_on();
     const auto prof = beam::pipe_profile(s.pipe());
     double mmax = -1e300, mmin = 1e300, nmax = -1e300, nmin = 1e300, up = -1e300;
     for (const auto& q : prof) {
@@ -144,8 +158,8 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
       node_history.write();
       next_vtk += o.vtk_every_s;
     }
+    checkpoints.observe(s);
   };
-  const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(0.005 / sim.soil.dt_s()));
   try {
     sim.run_until(fault.duration_s() + 0.05, observe, every, true);
   } catch (const instability_error& e) {
@@ -154,6 +168,11 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   }
   series.write();
   node_history.write();
+  if (checkpoints.stopped(sim)) {
+    CaseResult stopped;
+    stopped.exit_code = checkpoints.exit_code();
+    return stopped;
+  }
   beam::write_pipe_profile(o.out + "/profile_dem.csv", sim.pipe());
   coupling::write_pipe_loads(o.out + "/pipe_loads.csv", sim);
 
@@ -237,9 +256,10 @@ int main(int argc, char** argv) {
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --dt-fraction, --beam-every, "
-                                         "--full, --batch, --check, --check-error");
+                                         "--full, --batch, --check, --check-error, --checkpoint-every, --resume");
     }
     if (o.full) {
       o.scale = 1.0;
@@ -248,8 +268,11 @@ int main(int argc, char** argv) {
     check::in_range("--scale", o.scale, 0.05, 1.0, "[0.05, 1]");
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
+    if (o.batch && !o.checkpoints.resume.empty())
+      throw input_error("--resume", o.checkpoints.resume, "one case (--fault, --burial), not --batch: a batch case resumes on its own");
     if (!o.batch) {
       const auto r = run_case(o, o.fault, o.burial_m);
+      if (r.exit_code != 0) return r.exit_code;
       if (o.check_error) {
         // the same scene at half the step with the pipe every step; the grains settle again at that
         // step, so the difference also holds the packing's scatter (docs/accuracy.md)
@@ -257,7 +280,9 @@ int main(int argc, char** argv) {
         fine.dt_fraction = 0.5 * o.dt_fraction;
         fine.beam_every = 1;
         fine.out = o.out + "/check_error";
+        fine.checkpoints = {};
         const auto q = run_case(fine, o.fault, o.burial_m);
+        if (q.exit_code != 0) return q.exit_code;
         char what[128];
         std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
         examples::print_error_estimate({{"DEM: peak |M_y| on the foot wall [N m]", r.dem.moment_foot_nm, q.dem.moment_foot_nm},
@@ -289,6 +314,7 @@ int main(int argc, char** argv) {
         std::snprintf(dir, sizeof dir, "/%s_%.1f", faults[f], h);
         c.out = root + dir;
         const auto r = run_case(c, faults[f], h);
+        if (r.exit_code != 0) return r.exit_code;
         table.add({static_cast<double>(f), h, static_cast<double>(r.grains), r.dem.moment_foot_nm, r.dem.moment_hanging_nm, r.dem.axial_n,
                    r.springs.moment_foot_nm, r.springs.moment_hanging_nm, r.springs.axial_n, r.wall_s});
         table.write();

@@ -11,6 +11,12 @@
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
 //              [--bond-strength 10000] [--dt-fraction 0.2] [--beam-every 0] [--packing FILE]
 //              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
+//              [--checkpoint-every S] [--resume CHECKPOINT]
+//
+// --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
+// SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
+// 128 + the signal); --resume continues from it with the same options and --packing (the series,
+// frames and peaks of the resumed run start at the checkpoint: give it another --out).
 //
 // The landslide is on springs only so far (examples/soil_springs). --check-error runs the same
 // packing again at half the step with the pipe every step and prints the key numbers' differences.
@@ -29,6 +35,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 
 namespace {
@@ -43,6 +50,7 @@ struct Options {
   double dt_fraction = 0.2;
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/geohazards", hazard = "uplift";
+  examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false;
 };
 
@@ -152,16 +160,21 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
   sim.prepare();
+  examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");
   std::printf("%zu grains, dt %.3g s, pipe every %d steps\n", sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every());
+  const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
 
   io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "ground_movement_m", "crown_tension", "crown_compression", "strain_s6", "strain_s8",
                                                   "pipe_contacts"});
   io::VtkSeries vtk(o.out, "geohazards");
   io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-  bool bonded = false;
+  // a resumed run: the bonds made already (they are in the checkpoint), the profiles and frames
+  // passed written by the first run
+  bool bonded = examples::observed_since(sim, every, 0.5 * settle_s);
   int profile = 1;
   const double fractions[3] = {0.25, 0.5, 1.0};
-  double next_frame = 0;
+  while (profile <= 3 && sim.ground_amount_m() >= fractions[profile - 1] * amount_m - 1e-9) ++profile;
+  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9);
   auto observe = [&](const auto& s) {
     if (!bonded && s.time_s() >= 0.5 * settle_s) {
       sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
@@ -182,9 +195,13 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       series.write();
       next_frame += 0.05;
     }
+    checkpoints.observe(s);
   };
-  const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  if (checkpoints.stopped(sim)) {
+    series.write();
+    return {checkpoints.exit_code()};
+  }
   observe(sim);
   series.write();
   beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
@@ -272,9 +289,10 @@ int main(int argc, char** argv) {
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
+      else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
-                                         "--beam-every, --packing, --out, --threads, --check, --check-error, --full");
+                                         "--beam-every, --packing, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50")
       throw input_error("--hazard", o.hazard, "uplift, settlement25 or settlement50");
@@ -300,6 +318,7 @@ int main(int argc, char** argv) {
     fine.dt_fraction = 0.5 * o.dt_fraction;
     fine.beam_every = 1;
     fine.check = false;
+    fine.checkpoints = {};
     fine.out = o.out + "/check_error";
     std::filesystem::create_directories(fine.out);
     const auto q = run_hazard(fine, packing, std::chrono::steady_clock::now());

@@ -6,6 +6,13 @@
 //                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
 //                 [--rolling 0.5] [--step-fraction 0.4] [--beam-every 0] [--packing FILE]
 //                 [--out out/reverse_fault] [--threads N] [--check] [--check-error] [--full]
+//                 [--checkpoint-every S] [--resume CHECKPOINT]
+//
+// --checkpoint-every writes <out>/dip<dip>_checkpoint.bin every S seconds of simulated time; SIGINT
+// or SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
+// 128 + the signal); --resume continues one dip (--dip 61 or 45) from it with the same options and
+// --packing (the series and frames of the resumed run start at the checkpoint, and its table holds
+// the offsets still ahead at the checkpoint: give it another --out).
 //
 // --check-error runs the same packing again at half the step with the pipe every step and prints
 // the peak strains' differences (an estimate of the step's and the subcycling's error).
@@ -20,14 +27,17 @@
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 
 
@@ -50,6 +60,7 @@ struct Options {
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";
   bool check = false, check_error = false;
+  examples::CheckpointOptions checkpoints;
 };
 
 // paper 000, table 1 (grains) and table 2 (pipe); grain density not given: 2650 kg/m^3 (REFERENCES.md)
@@ -129,8 +140,14 @@ Peaks strain_peaks(const Pipe& pipe) {
   return p;
 }
 
+/// One dip's peaks at each offset; exit_code 128 + the signal's number if a signal stopped it.
+struct DipResult {
+  std::map<double, Peaks> by_offset;
+  int exit_code = 0;
+};
+
 /// One dip: the packing around the pipe, the fault at mid-length through the pipe axis.
-std::map<double, Peaks> run_dip(const Options& o, const dem::Packing& packing, double dip) {
+DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
   const double pipe_z = o.height_m - o.burial_m, settle_s = 0.05;
@@ -151,13 +168,15 @@ std::map<double, Peaks> run_dip(const Options& o, const dem::Packing& packing, d
               dip, sim.soil.particles.size(), elements, o.length_m / elements, o.burial_m, sim.soil.dt_s(),
               sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
   const std::string tag = "dip" + std::to_string(static_cast<int>(dip));
+  examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/" + tag + "_checkpoint.bin");
   io::CsvTable series(o.out + "/" + tag + "_series.csv",
                       {"time_s", "offset_m", "min_strain", "max_strain", "min_axial_force_n", "pipe_contacts"});
   io::VtkSeries vtk(o.out, tag);
   io::PipeVtkSeries pipe_vtk(o.out, tag + "_pipe");
   std::map<double, Peaks> out;
-  std::size_t next = 0;
-  double next_frame = 0.0;
+  std::size_t next = 0;  // the next offset to reach (a resumed run: those passed are the first run's)
+  while (next < o.offsets_m.size() && sim.ground_amount_m() >= o.offsets_m[next] - 2.0 * sim.soil.dt_s() * fault.offset.velocity_mps) ++next;
+  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9);
   auto observe = [&](const Sim& s) {
     const auto p = strain_peaks(s.pipe());
     double n_min = 0;
@@ -177,12 +196,17 @@ std::map<double, Peaks> run_dip(const Options& o, const dem::Packing& packing, d
       beam::write_pipe_profile(name.str(), s.pipe());
       ++next;
     }
+    checkpoints.observe(s);
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  if (checkpoints.stopped(sim)) {
+    series.write();
+    return {out, checkpoints.exit_code()};
+  }
   observe(sim);
   series.write();
-  return out;
+  return {out};
 }
 
 std::vector<double> parse_list(const std::string& s) {
@@ -222,13 +246,19 @@ int main(int argc, char** argv) {
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--full") {
         o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
-      } else
+      } else if (o.checkpoints.read(args)) continue;
+      else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
-                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --full");
+                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --full, "
+                                         "--checkpoint-every, --resume");
     }
     for (double d : o.dips)
       if (!(d > 0.0 && d <= 90.0)) throw input_error("--dip", d, "(0, 90] deg");
     if (o.offsets_m.empty()) throw input_error("--offsets", "empty", "a list of offsets in m");
+    if (!o.checkpoints.resume.empty() && o.dips.size() != 1)
+      throw input_error("--resume", o.checkpoints.resume, "one dip (--dip 61 or --dip 45): a checkpoint is of one dip's run");
+    if (!o.checkpoints.resume.empty() && o.check_error)
+      throw input_error("--check-error", "with --resume", "a run from the start (the finer run compares every offset)");
     std::sort(o.offsets_m.begin(), o.offsets_m.end());
     check::in_range("--step-fraction", o.step_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
@@ -242,7 +272,11 @@ int main(int argc, char** argv) {
                 o.offsets_m.back());
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
     std::map<double, std::map<double, Peaks>> result;
-    for (double dip : o.dips) result[dip] = run_dip(o, packing, dip);
+    for (double dip : o.dips) {
+      auto r = run_dip(o, packing, dip);
+      if (r.exit_code != 0) return r.exit_code;
+      result[dip] = std::move(r.by_offset);
+    }
 
     std::printf("\n%-6s %-9s %14s %10s %12s %10s\n", "dip", "offset m", "compression", "at x m", "tension", "at x m");
     for (const auto& [dip, by_offset] : result)
@@ -281,7 +315,9 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(fine.out);
       std::vector<examples::ErrorRow> rows;
       for (double dip : o.dips) {
-        const auto finer = run_dip(fine, packing, dip);
+        const auto fine_run = run_dip(fine, packing, dip);
+        if (fine_run.exit_code != 0) return fine_run.exit_code;
+        const auto& finer = fine_run.by_offset;
         for (const auto& [off, p] : result[dip]) {
           const auto& q = finer.at(off);
           char name[96];

@@ -42,6 +42,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 
 
@@ -60,9 +61,10 @@ using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search
 
 struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
-  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2, checkpoint_every_s = 0.0;
+  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
   int beam_every = 0;
-  std::string packing, resume, out = "out/strike_slip";
+  std::string packing, out = "out/strike_slip";
+  examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false, energy = false;
 };
 
@@ -192,11 +194,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
   sim.prepare();
-  if (!o.resume.empty()) {
-    sim.load_checkpoint(o.resume);
-    std::printf("resumed from %s at step %zu, t = %.6g s\n", o.resume.c_str(), sim.soil.step_count(), sim.time_s());
-  }
-  io::install_stop_handlers();
+  examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");
   const auto n = sim.soil.particles.size();
   std::printf("%zu grains, dt %.3g s (%.2f of the limit; the rolling spring sets it), pipe every %d steps\n", n, sim.soil.dt_s(),
               sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
@@ -232,7 +230,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   int profile = 1;  // the next quarter of the slip whose particle loads are written
   while (profile <= 4 && sim.ground_amount_m() >= 0.25 * profile * o.slip_m) ++profile;
   // from the current time: a resumed run goes on with the frames and checkpoints it would have had
-  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9), next_checkpoint = sim.time_s() + o.checkpoint_every_s;
+  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9);
   auto observe = [&](const Sim& s) {
     const auto p = strain_peaks(s.pipe(), x_f, o.length_m);
     at_end = p;
@@ -249,10 +247,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
       ++profile;
     }
-    if (o.checkpoint_every_s > 0 && s.time_s() >= next_checkpoint) {
-      s.save_checkpoint(o.out + "/checkpoint.bin");
-      next_checkpoint += o.checkpoint_every_s;
-    }
+    checkpoints.observe(s);
     if (s.time_s() >= next_frame) {
       vtk.write(s.soil.particles, s.time_s());
       pipe_vtk.write(s.pipe(), s.time_s());
@@ -264,15 +259,12 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
-  if (sim.stopped()) {
-    const std::string checkpoint = o.out + "/checkpoint.bin";
-    sim.save_checkpoint(checkpoint);
+  if (checkpoints.stopped(sim)) {
     series.write();
     nodes.write();
-    std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", io::stop_signal(),
-                sim.soil.step_count(), sim.time_s(), checkpoint.c_str(), checkpoint.c_str());
+    if (energy) energy->write();
     RunResult stopped;
-    stopped.exit_code = 128 + io::stop_signal();
+    stopped.exit_code = checkpoints.exit_code();
     return stopped;
   }
   observe(sim);
@@ -373,8 +365,7 @@ int main(int argc, char** argv) {
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
-      else if (key == "--resume") o.resume = args.value();
-      else if (key == "--checkpoint-every") o.checkpoint_every_s = args.number();
+      else if (o.checkpoints.read(args)) continue;
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
@@ -389,7 +380,6 @@ int main(int argc, char** argv) {
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
     check::non_negative("--rolling-alpha", o.rolling_alpha);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
-    check::non_negative("--checkpoint-every", o.checkpoint_every_s);
     check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::in_range("--grain-d", o.grain_d_m, 0.002, 0.05, "[0.002, 0.05] m");
     if (!(o.height_m > pipe_d + 4 * o.grain_d_m)) throw input_error("--height", o.height_m, "> D + 4 grain diameters (the pipe buried)");
@@ -409,7 +399,7 @@ int main(int argc, char** argv) {
       Options fine = o;
       fine.dt_fraction = 0.5 * o.dt_fraction;
       fine.beam_every = 1;
-      fine.resume.clear();
+      fine.checkpoints = {};
       fine.out = o.out + "/check_error";
       std::filesystem::create_directories(fine.out);
       std::printf("\n--check-error: the same scene and packing at %.3g of the stable limit with the pipe every step (into %s)\n",

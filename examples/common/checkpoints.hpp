@@ -1,0 +1,84 @@
+#pragma once
+// Runs that lose nothing, as every coupled example offers them: `--checkpoint-every S` writes
+// <out>/checkpoint.bin every S seconds of simulated time (replacing it), SIGINT or SIGTERM ends the
+// run at the end of a step with that checkpoint and the outputs so far written (exit code 128 + the
+// signal's number), and `--resume FILE` continues from such a checkpoint, the scene built from the
+// same options and packing (the state comes from the file).
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include <pipedem/pipedem.hpp>
+
+#include "cli.hpp"
+
+namespace examples {
+
+struct CheckpointOptions {
+  double every_s = 0.0;  ///< simulated time between checkpoints [s]; 0: none but the one a stop signal writes
+  std::string resume;    ///< a checkpoint to continue from; empty: start afresh
+
+  /// Reads --checkpoint-every or --resume if `args` is at one; false for any other option.
+  bool read(Arguments& args) {
+    if (args.is("--checkpoint-every")) {
+      every_s = args.number();
+      pipedem::check::non_negative("--checkpoint-every", every_s);
+    } else if (args.is("--resume")) {
+      resume = args.value();
+    } else {
+      return false;
+    }
+    return true;
+  }
+};
+
+/// One run's checkpoints: made after the Simulator is set up (it loads the checkpoint asked for and
+/// installs the stop handlers), given every observed state, asked after run_until() whether a
+/// signal stopped the run.
+template <class Sim>
+class Checkpoints {
+ public:
+  /// `path`: where the checkpoints go (<out>/checkpoint.bin, or one per case of a program that runs several).
+  Checkpoints(Sim& sim, const CheckpointOptions& o, std::string path) : every_s_(o.every_s), path_(std::move(path)) {
+    if (!o.resume.empty()) {
+      sim.load_checkpoint(o.resume);
+      std::printf("resumed from %s at step %zu, t = %.6g s (this run's series, frames and peaks start here)\n", o.resume.c_str(),
+                  sim.soil.step_count(), sim.time_s());
+    }
+    pipedem::io::install_stop_handlers();
+    next_s_ = sim.time_s() + every_s_;
+  }
+  /// A checkpoint once the interval has passed (call from the run's observer).
+  void observe(const Sim& s) {
+    if (every_s_ > 0 && s.time_s() >= next_s_) {
+      s.save_checkpoint(path_);
+      next_s_ += every_s_;
+    }
+  }
+  /// After run_until(): false if the run went to its end; true if a signal stopped it, after the
+  /// checkpoint is written and the way to continue printed (the caller flushes its outputs and
+  /// returns exit_code()).
+  bool stopped(const Sim& s) const {
+    if (!s.stopped()) return false;
+    s.save_checkpoint(path_);
+    std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", pipedem::io::stop_signal(),
+                s.soil.step_count(), s.time_s(), path_.c_str(), path_.c_str());
+    return true;
+  }
+  static int exit_code() { return 128 + pipedem::io::stop_signal(); }
+
+ private:
+  double every_s_, next_s_ = 0.0;
+  std::string path_;
+};
+
+/// Whether a run observed every `every` steps from its start has already observed a state at or
+/// after time `t_s`: a switch its observer throws once (friction on, bonds made; the laws are the
+/// code's, not the checkpoint's) is then to be thrown again in a resumed run before it goes on.
+template <class Sim>
+bool observed_since(const Sim& s, std::size_t every, double t_s) {
+  const std::size_t last = s.soil.step_count() / every * every;
+  return last > 0 && static_cast<double>(last) * s.soil.dt_s() >= t_s;
+}
+
+}  // namespace examples
