@@ -15,6 +15,11 @@ target_link_libraries(fault_types PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(fault_types PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fault_types)
 add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/fault_types/test_out)
+# resumed from a checkpoint taken after the friction is switched on, the run ends where it would have
+add_test(NAME example_fault_types_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:fault_types>
+                 ${CMAKE_CURRENT_BINARY_DIR}/fault_types/resume_test checkpoint.bin profile_dem.csv
+                 --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3 --checkpoint-every 0.1)
 
 add_executable(reverse_fault reverse_fault/main.cpp)
 target_link_libraries(reverse_fault PRIVATE pipedem::pipedem pipedem_warnings)
@@ -48,6 +53,11 @@ set_target_properties(geohazards PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CUR
 # the direction at a tiny size: crown tension near the fault on the rising side at least 10 % above the compression
 add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --d-max 0.024 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_out)
+# resumed from a checkpoint taken after the bonds are made, the run ends where it would have
+add_test(NAME example_geohazards_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>
+                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end.csv
+                 --width 0.15 --d-min 0.02 --d-max 0.024 --uplift 0.02 --checkpoint-every 0.07)
 
 # what a scene does not need is left out of its binary: the settle scene includes pipedem.hpp whole
 # but links no beam code (strike_slip is the control that must carry some)

@@ -396,7 +396,8 @@ class Simulator {
       // the pipe sees its loads a beam step late, which feeds energy in at first order in that
       // step: keep it below a fiftieth of the period of a node on its contact springs (a tenth
       // cost 1.2 % of the energy through paper 001's soft pipe and 1.8 % of its strike-slip
-      // scene's peak strains; a fiftieth 0.25 % and 0.3 %, for no measurable time: docs/accuracy.md)
+      // scene's peak strains, a fiftieth 0.24 % and 0.1 %, for 4 % more time in reverse_fault:
+      // docs/stability.md, docs/accuracy.md)
       const double contact_period = 2.0 * pi * std::sqrt(node_mass / (per_node * k.kn_tangent));
       int every = s.beam_every;
       if (every <= 0) every = std::clamp(static_cast<int>(0.02 * contact_period / dt), 1, 1000);

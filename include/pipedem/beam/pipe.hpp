@@ -162,9 +162,9 @@ class Pipe {
 
  private:
   /// Internal forces and tangent at (u, rotations), springs included.
-  /// Each element responds on its own (in parallel when there are enough of them: a fibre
-  /// element's sections are most of a pipe step), and the responses are summed in element order,
-  /// so the result has the same bits for any thread count.
+  /// Each element responds on its own (in parallel when there are enough of them: the elements'
+  /// responses, their fibre sections and corotational frames, are most of a pipe step), and the
+  /// responses are summed in element order, so the result has the same bits for any thread count.
   void assemble(const Eigen::VectorXd& u, const std::vector<Mat3>& rot, Eigen::VectorXd& fint, PatternMatrix& k) {
     const auto count = static_cast<std::ptrdiff_t>(elements_.size());
 #pragma omp parallel for schedule(static) if (count >= parallel_elements)
