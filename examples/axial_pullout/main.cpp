@@ -9,7 +9,7 @@
 //                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--wall-friction 35]
 //                 [--porosity 0.41]
 //                 [--preparation expansion|deposition]
-//                 [--packing FILE] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
+//                 [--packing FILE] [--seed 4] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
 //                 [--threads N] [--check] [--check-error] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
@@ -62,6 +62,7 @@ struct Options {
   double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41, wall_friction_deg = phi_micro;
   double dt_fraction = 0.2;  ///< the step as a fraction of the estimated stable limit
   int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
+  unsigned packing_seed = 4; ///< the random cloud's seed (an ensemble of packings: bench/pullout_accuracy.sh)
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
   bool check = false, check_error = false;
   examples::CheckpointOptions checkpoints;
@@ -116,7 +117,7 @@ dem::Packing build_packing(const Options& o) {
   const double cloud_fraction = expansion ? 0.3 : 0.32, settled_fraction = 0.58;
   const Vec3 cloud_hi(hi.x(), hi.y(), expansion ? hi.z() : lo.z() + (hi.z() - lo.z()) * settled_fraction / cloud_fraction);
   const dem::CylinderKeepOut pipe{Vec3(0, 0, o.bedding_m), Vec3(1, 0, o.bedding_m), 0.5 * pipe_d};
-  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = 4};
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = o.packing_seed};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud, pipe);
   std::printf("packing (%s): %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m around the pipe\n", o.preparation.c_str(),
               c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.length_m, o.width_m, cloud_hi.z());
@@ -310,7 +311,11 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       "set ylabel 'pressure [Pa]'\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
       "unset multiplot\n";
   if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
-  std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("wall time %.0f s\n", wall_s);
+  // one line for scripts (bench/pullout_accuracy.sh)
+  std::printf("key: peak=%.6g peak_at_m=%.6g post_peak=%.6g grains=%zu dt_s=%.6g beam_every=%d wall_s=%.3f\n", peak, peak_at, post,
+              sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every(), wall_s);
   return {peak, peak_at, post, asce, 0};
 }
 
@@ -335,6 +340,7 @@ int main(int argc, char** argv) {
       else if (key == "--wall-friction") o.wall_friction_deg = args.number();
       else if (key == "--preparation") o.preparation = args.value();
       else if (key == "--packing") o.packing = args.value();
+      else if (key == "--seed") o.packing_seed = args.seed();
       else if (key == "--out") o.out = args.value();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
@@ -346,7 +352,7 @@ int main(int argc, char** argv) {
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
-                                         "--porosity, --wall-friction, --preparation, --packing, --dt-fraction, --beam-every, --out, --threads, "
+                                         "--porosity, --wall-friction, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
                                          "--check, --check-error, --full, --checkpoint-every, --resume");
     }
     check::positive("--pull", o.pull_m);

@@ -5,7 +5,7 @@
 // them.
 //
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
-//               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE]
+//               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE] [--seed 7]
 //               [--dt-fraction 0.2] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
 //               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--full]
 //
@@ -63,6 +63,7 @@ struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
   double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
   int beam_every = 0;
+  unsigned packing_seed = 7;  ///< the random cloud's seed (an ensemble of packings: bench/diameter_sweep.sh)
   std::string packing, out = "out/strike_slip";
   examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false, energy = false;
@@ -118,7 +119,7 @@ dem::Packing build_packing(const Options& o) {
   const double cloud_fraction = 0.35, settled_fraction = 0.85;
   const Vec3 cloud_hi(hi.x(), hi.y(), o.height_m * settled_fraction / cloud_fraction);
   soil.walls = walls::box(lo, cloud_hi, ends_and_floor);
-  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = 7};
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = o.packing_seed};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::monodisperse(o.grain_d_m), cloud);
   std::printf("packing: %zu grains of %.0f mm in a cloud of %.2f x %.2f x %.2f m (periodic along y)\n", c.placed, 1e3 * o.grain_d_m,
               o.length_m, o.width_m, cloud_hi.z());
@@ -363,6 +364,7 @@ int main(int argc, char** argv) {
       else if (key == "--pipe-modulus") o.pipe_modulus_pa = args.number();
       else if (key == "--rolling-alpha") o.rolling_alpha = args.number();
       else if (key == "--packing") o.packing = args.value();
+      else if (key == "--seed") o.packing_seed = args.seed();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (o.checkpoints.read(args)) continue;
@@ -373,7 +375,7 @@ int main(int argc, char** argv) {
       else if (key == "--energy") o.energy = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
-        throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, "
+        throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --seed, "
                                          "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --full");
     }
     check::positive("--slip", o.slip_m);
