@@ -2,12 +2,12 @@
 # A coupled scene's key numbers against the grain diameter, with the finest grains as the reference:
 # paper 001's strike-slip scene in the box of its ctest (0.8 x 0.2 x 0.14 m, 2 cm of slip), each
 # diameter with its own packings (built by the runs), everything else at its default (0.2 of the
-# stable step, the automatic subcycling). A packing's scatter is as large as the grain size's
-# effect, so each diameter runs an ensemble of packings (SEEDS, the random cloud's seeds) and the
-# ensemble means are compared, each with its standard error. Writes <out>/diameter_sweep.csv (one
+# stable step, the automatic subcycling). One packing's scatter (2-6 % in the peak strains) is as
+# large as a step in grain size, so each diameter runs an ensemble of packings (SEEDS, the random
+# cloud's seeds) and the ensemble means are compared, each with its standard error. Writes <out>/diameter_sweep.csv (one
 # row per diameter), <out>/runs.txt (one line per run) and a PNG of the means' difference from the
 # finest against the wall time per run (packing included); docs/accuracy.md shows it.
-# Not part of CI (about 10 minutes per seed on one core; the box height 0.14 m needs d < 2.25 cm to
+# Not part of CI (about 7 minutes per seed on one core; the box height 0.14 m needs d < 2.25 cm to
 # bury the pipe).
 #   SEEDS="1 2 3" bash bench/diameter_sweep.sh [build dir, default build/release] [out dir, default out/diameter_sweep]
 set -euo pipefail
