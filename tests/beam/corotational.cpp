@@ -15,6 +15,61 @@ TEST_CASE("rotation maps: log inverts exp, and the inverse left Jacobian matches
   CHECK((change - inverse_left_jacobian(w) * d).norm() < 1e-12);
 }
 
+TEST_CASE("the change of J^-T(w) p matches a central difference, on both sides of the series' threshold") {
+  const Vec3 p(0.7, -0.2, 1.3), dw(0.4, 0.9, -0.3);
+  for (const double t : {1e-5, 0.03, 0.0999, 0.1001, 0.6, 2.0, 3.0}) {
+    const Vec3 w = t * Vec3(1.0, -2.0, 0.5).normalized();
+    const double h = 1e-6;
+    const Vec3 fd = (inverse_left_jacobian(w + h * dw).transpose() * p - inverse_left_jacobian(w - h * dw).transpose() * p) / (2 * h);
+    CAPTURE(t);
+    CHECK((InverseLeftJacobianTransposeChange(w, p)(dw) - fd).norm() < 1e-8 * fd.norm() + 1e-12);
+  }
+}
+
+TEST_CASE("the corotational tangent is the derivative of the element's nodal forces, spins for rotations") {
+  // Independent check of the closed-form geometric stiffness: central differences of the force
+  // vector along each DOF, rotations applied on the left as exp(h skew(e_k)) R like Newton's spins.
+  const auto s = AnnularSection::from_diameters(0.125, 0.1022);
+  const LinearElastic mat{1.0e9, 0.4, 950};
+  const Vec3 x1(0.1, -0.2, 0.3), x2 = x1 + Vec3(0.8, 0.3, -0.4);
+  const ElementGeometry g{x1, x2, (x2 - x1).norm(), local_axes(x1, x2)};
+  FibreElement<LinearElastic> element(s, mat, mat.shear_modulus_pa(), g.length_m);
+  struct State {
+    Vec3 u1, u2, w1, w2;
+  };
+  const std::array<State, 3> states{{
+      {Vec3(1e-4, 0, 0), Vec3(0, 2e-4, -1e-4), Vec3(1e-6, 0, 2e-6), Vec3(0, -3e-6, 1e-6)},     // nearly straight
+      {Vec3(0.05, -0.02, 0.1), Vec3(0.12, 0.03, 0.02), Vec3(0.3, -0.2, 0.5), Vec3(0.25, -0.1, 0.35)},  // bent, turned
+      {Vec3(-0.3, 0.4, 0.2), Vec3(0.1, 0.2, -0.5), Vec3(1.2, 0.4, -1.9), Vec3(1.1, 0.6, -1.7)}}};   // large rotation
+  for (std::size_t c = 0; c < states.size(); ++c) {
+    const State& st = states[c];
+    const Mat3 r1 = rotation_exp(st.w1), r2 = rotation_exp(st.w2);
+    Vec12 d = Vec12::Zero(), force;
+    d.segment<3>(0) = st.u1;
+    d.segment<3>(6) = st.u2;
+    Mat12 tangent, scratch;
+    Corotational::respond(element, g, d, r1, r2, force, tangent);
+    Mat12 fd;
+    for (int j = 0; j < 12; ++j) {
+      const int node = j / 6, k = j % 6;
+      const double h = k < 3 ? 1e-6 * g.length_m : 1e-6;
+      std::array<Vec12, 2> f;
+      for (int side = 0; side < 2; ++side) {
+        const double sign = side ? 1.0 : -1.0;
+        Vec12 dd = d;
+        Mat3 s1 = r1, s2 = r2;
+        if (k < 3) dd[j] += sign * h;
+        else (node == 0 ? s1 : s2) = rotation_exp(sign * h * Vec3::Unit(k - 3)) * (node == 0 ? r1 : r2);
+        Corotational::respond(element, g, dd, s1, s2, f[static_cast<std::size_t>(side)], scratch);
+      }
+      fd.col(j) = (f[1] - f[0]) / (2 * h);
+    }
+    CAPTURE(c);
+    CAPTURE((tangent - fd).cwiseAbs().maxCoeff());
+    CHECK((tangent - fd).cwiseAbs().maxCoeff() < 1e-6 * fd.cwiseAbs().maxCoeff());
+  }
+}
+
 TEST_CASE("a cantilever under an end moment M = 2 pi EI / L curls into a full circle") {
   // Pure bending: curvature M / EI, so the centreline is a circular arc of radius EI / M and the
   // tip returns to the root at M = 2 pi EI / L (REFERENCES.md; a linear beam cannot show it).

@@ -44,8 +44,8 @@ struct SmallDisplacement {
 /// \brief Corotational kinematics for large displacements and rotations with small strains. The
 /// rotation DOFs are spins: a Newton correction w turns a nodal triad R into exp(skew(w)) R, and
 /// the nodal moments are conjugate to them. The tangent is B^T K_l B plus the geometric part
-/// d(B^T)/dd p, the latter by central differences of the (cheap, closed-form) B at fixed local
-/// forces p; it is not symmetric away from equilibrium, so the pipe factorises it with LU.
+/// d(B^T)/dd p at fixed local forces p, both in closed form; it is not symmetric away from
+/// equilibrium, so the pipe factorises it with LU.
 struct Corotational {
   static constexpr bool symmetric_tangent = false;
   static constexpr bool finite_rotations = true;
@@ -79,11 +79,11 @@ struct Corotational {
     return f;
   }
 
-  /// \brief d(elongation, theta1, theta2) / d(dx1, w1, dx2, w2): 7 x 12.
-  static Eigen::Matrix<double, 7, 12> deformation_matrix(const Frame& f) {
-    const Vec3 e1 = f.axes.col(0), e2 = f.axes.col(1), e3 = f.axes.col(2);
-    const double l = f.length_m, qe1 = f.q.dot(e1), qe2 = f.q.dot(e2);
-    // spin of the frame, in frame components, as rows over the 12 DOFs
+  /// The spin of the frame, in frame components, as rows over the 12 DOFs (dx1, w1, dx2, w2).
+  /// Row 0 (the twist about e1) follows the mean second axis q; rows 1 and 2 the chord.
+  static Eigen::Matrix<double, 3, 12> frame_spin(const Frame& f) {
+    const Vec3 e2 = f.axes.col(1), e3 = f.axes.col(2);
+    const double l = f.length_m, qe1 = f.q.dot(f.axes.col(0)), qe2 = f.q.dot(e2);
     Eigen::Matrix<double, 3, 12> w = Eigen::Matrix<double, 3, 12>::Zero();
     w.block<1, 3>(0, 0) = qe1 / (l * qe2) * e3.transpose();
     w.block<1, 3>(0, 6) = -qe1 / (l * qe2) * e3.transpose();
@@ -93,6 +93,12 @@ struct Corotational {
     w.block<1, 3>(1, 6) = -e3.transpose() / l;
     w.block<1, 3>(2, 0) = -e2.transpose() / l;
     w.block<1, 3>(2, 6) = e2.transpose() / l;
+    return w;
+  }
+
+  /// \brief d(elongation, theta1, theta2) / d(dx1, w1, dx2, w2): 7 x 12, given the frame's spin w.
+  static Eigen::Matrix<double, 7, 12> deformation_matrix(const Frame& f, const Eigen::Matrix<double, 3, 12>& w) {
+    const Vec3 e1 = f.axes.col(0);
     Eigen::Matrix<double, 7, 12> b = Eigen::Matrix<double, 7, 12>::Zero();
     b.block<1, 3>(0, 0) = -e1.transpose();
     b.block<1, 3>(0, 6) = e1.transpose();
@@ -102,6 +108,58 @@ struct Corotational {
     b.block<3, 12>(1, 0) = inverse_left_jacobian(f.theta1) * phi1;
     b.block<3, 12>(4, 0) = inverse_left_jacobian(f.theta2) * phi2;
     return b;
+  }
+  static Eigen::Matrix<double, 7, 12> deformation_matrix(const Frame& f) { return deformation_matrix(f, frame_spin(f)); }
+
+  /// \brief The geometric stiffness d(B^T p)/dd at fixed local forces p (axial force, end moments),
+  /// in closed form: B^T p = -e1 N, e1 N at the nodes' translations plus, for each end i,
+  /// Phi_i^T J^-T(theta_i) p_i with Phi_i = (E^T at node i's spin) - W. Along each DOF the frame
+  /// E turns by its spin E W (so de_k = (E W) x e_k), q_i by the nodal spin, theta_i by B's rows,
+  /// and W's coefficients follow by the product rule. The translations enter only through the chord,
+  /// so node 2's columns are node 1's negated. Checked against central differences of the force in
+  /// tests/beam/corotational.cpp.
+  static Mat12 geometric_tangent(const Frame& f, const Eigen::Matrix<double, 3, 12>& w,
+                                 const Eigen::Matrix<double, 7, 12>& b, const Eigen::Matrix<double, 7, 1>& p) {
+    const Mat3& e = f.axes;
+    const Vec3 e1 = e.col(0), e2 = e.col(1), e3 = e.col(2);
+    const double l = f.length_m, qe1 = f.q.dot(e1), qe2 = f.q.dot(e2), a = qe1 / (l * qe2);
+    const Vec3 s1 = f.q1.cross(e3) / (2.0 * qe2), s2 = f.q2.cross(e3) / (2.0 * qe2);
+    const Vec3 p1 = p.segment<3>(1), p2 = p.segment<3>(4);
+    const Vec3 m1 = inverse_left_jacobian(f.theta1).transpose() * p1, m2 = inverse_left_jacobian(f.theta2).transpose() * p2;
+    const Vec3 m = m1 + m2;  // what W^T meets
+    const InverseLeftJacobianTransposeChange change1(f.theta1, p1), change2(f.theta2, p2);
+    Mat12 k;
+    for (int j = 0; j < 12; ++j) {
+      if (j >= 6 && j < 9) {
+        k.col(j) = -k.col(j - 6);
+        continue;
+      }
+      const Vec3 spin = e * w.col(j);  // the frame's, in global components
+      const Vec3 de1 = spin.cross(e1), de2 = spin.cross(e2), de3 = spin.cross(e3);
+      const double dl = j < 3 ? -e1[j] : 0.0;
+      const Vec3 dq1 = (j >= 3 && j < 6) ? Vec3(Vec3::Unit(j - 3).cross(f.q1)) : Vec3::Zero();
+      const Vec3 dq2 = j >= 9 ? Vec3(Vec3::Unit(j - 9).cross(f.q2)) : Vec3::Zero();
+      const Vec3 dq = 0.5 * (dq1 + dq2);
+      const double dqe1 = dq.dot(e1) + f.q.dot(de1), dqe2 = dq.dot(e2) + f.q.dot(de2);
+      const double da = (dqe1 - a * (dl * qe2 + l * dqe2)) / (l * qe2);
+      const Vec3 ds1 = (dq1.cross(e3) + f.q1.cross(de3)) / (2.0 * qe2) - s1 * (dqe2 / qe2);
+      const Vec3 ds2 = (dq2.cross(e3) + f.q2.cross(de3)) / (2.0 * qe2) - s2 * (dqe2 / qe2);
+      // -(dW)^T m: W's node-1 translation block is a e3 (row 0), e3 / l (row 1), -e2 / l (row 2)
+      const Vec3 dw_t = m[0] * (da * e3 + a * de3) + m[1] * (de3 - e3 * (dl / l)) / l - m[2] * (de2 - e2 * (dl / l)) / l;
+      Vec12 col = Vec12::Zero();
+      col.segment<3>(0) = -dw_t - p[0] * de1;
+      col.segment<3>(6) = dw_t + p[0] * de1;
+      col.segment<3>(3) = -m[0] * ds1;
+      col.segment<3>(9) = -m[0] * ds2;
+      // the end rotations' change through J^-T, and E turning under the fixed m_i
+      const Vec3 dm1 = change1(b.block<3, 1>(1, j)), dm2 = change2(b.block<3, 1>(4, j));
+      const Vec3 wf = w.col(j);
+      col.segment<3>(3) += e * (dm1 + wf.cross(m1));
+      col.segment<3>(9) += e * (dm2 + wf.cross(m2));
+      col -= w.transpose() * (dm1 + dm2);
+      k.col(j) = col;
+    }
+    return k;
   }
 
   template <class Element>
@@ -122,25 +180,10 @@ struct Corotational {
       p[a] = fl[pick[a]];
       for (int c = 0; c < 7; ++c) kp(a, c) = kl(pick[a], pick[c]);
     }
-    const Eigen::Matrix<double, 7, 12> b = deformation_matrix(f);
+    const Eigen::Matrix<double, 3, 12> w = frame_spin(f);
+    const Eigen::Matrix<double, 7, 12> b = deformation_matrix(f, w);
     force = b.transpose() * p;
-    tangent = b.transpose() * kp * b;
-    // geometric part: central differences of B^T p along each DOF (spins for rotations)
-    const double hx = 1e-5 * g.length_m, hw = 1e-5;
-    for (int j = 0; j < 12; ++j) {
-      std::array<Vec12, 2> q;
-      for (int side = 0; side < 2; ++side) {
-        const double sign = side ? 1.0 : -1.0;
-        Vec3 a1 = u1, a2 = u2;
-        Mat3 s1 = r1, s2 = r2;
-        const int node = j / 6, k = j % 6;
-        if (k < 3) (node == 0 ? a1 : a2)[k] += sign * hx;
-        else (node == 0 ? s1 : s2) = rotation_exp(sign * hw * Vec3::Unit(k - 3)) * (node == 0 ? r1 : r2);
-        q[static_cast<std::size_t>(side)] = deformation_matrix(frame(g, a1, a2, s1, s2)).transpose() * p;
-      }
-      const Vec12 col = q[1] - q[0];
-      tangent.col(j) += col / (2.0 * (j % 6 < 3 ? hx : hw));
-    }
+    tangent = b.transpose() * kp * b + geometric_tangent(f, w, b, p);
   }
 };
 
