@@ -4,6 +4,9 @@ find_package(benchmark CONFIG REQUIRED)
 add_executable(bench_contact_search contact_search.cpp)
 target_link_libraries(bench_contact_search PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)
 
+add_executable(bench_pipe_contact_search pipe_contact_search.cpp)
+target_link_libraries(bench_pipe_contact_search PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)
+
 add_executable(settle_peer settle_peer.cpp)
 target_link_libraries(settle_peer PRIVATE pipedem::pipedem pipedem_warnings)
 

@@ -228,8 +228,10 @@ class PipeContacts {
     std::sort(fresh_.begin(), fresh_.end(), [](const Fresh& a, const Fresh& b) {
       return a.particle_id != b.particle_id ? a.particle_id < b.particle_id : a.element < b.element;
     });
-    // merge with the old list (sorted the same way) to keep histories
-    std::vector<Contact> next;
+    // merge with the old list (sorted the same way) to keep histories; the scratch list keeps its
+    // capacity across rebuilds (a contact is a few hundred bytes: no fresh pages each time)
+    std::vector<Contact>& next = next_;
+    next.clear();
     next.reserve(fresh_.size());
     std::size_t o = 0;
     for (const auto& f : fresh_) {
@@ -246,6 +248,7 @@ class PipeContacts {
       next.push_back(c);
     }
     list_.swap(next);
+    next.clear();
     group_start_.clear();
     for (std::uint32_t k = 0; k < list_.size(); ++k)
       if (k == 0 || list_[k].particle_id != list_[k - 1].particle_id) group_start_.push_back(k);
@@ -443,7 +446,7 @@ class PipeContacts {
     return pipe.elements[e1][1] == pipe.elements[e2][0];
   }
 
-  std::vector<Contact> list_;
+  std::vector<Contact> list_, next_;  // next_: scratch of the merge
   std::vector<Fresh> fresh_;
   std::vector<index_t> near_;
   std::vector<std::pair<std::size_t, index_t>> cells_;
