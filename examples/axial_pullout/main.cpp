@@ -268,7 +268,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(start_s + o.pull_m / pull_speed + 1e-9, observe, every, true);
   series.write();
-  if (checkpoints.stopped(sim)) {
+  if (checkpoints.save_if_stopped(sim)) {
     RunResult stopped;
     stopped.exit_code = checkpoints.exit_code();
     return stopped;

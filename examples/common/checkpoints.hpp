@@ -58,7 +58,7 @@ class Checkpoints {
   /// After run_until(): false if the run went to its end; true if a signal stopped it, after the
   /// checkpoint is written and the way to continue printed (the caller flushes its outputs and
   /// returns exit_code()).
-  bool stopped(const Sim& s) const {
+  bool save_if_stopped(const Sim& s) const {
     if (!s.stopped()) return false;
     s.save_checkpoint(path_);
     std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", pipedem::io::stop_signal(),

@@ -48,8 +48,7 @@ class Arguments {
   /// --seed S: a random seed (the packing's cloud), a whole number that fits 32 bits.
   unsigned seed() {
     const double s = number();
-    pipedem::check::in_range("--seed", s, 0.0, 4294967295.0, "a whole number in [0, 2^32 - 1]");
-    if (s != static_cast<double>(static_cast<unsigned>(s))) throw pipedem::input_error("--seed", s, "a whole number in [0, 2^32 - 1]");
+    if (!(s >= 0.0 && s <= 4294967295.0 && s == std::floor(s))) throw pipedem::input_error("--seed", s, "a whole number in [0, 2^32 - 1]");
     return static_cast<unsigned>(s);
   }
   /// --threads N: the OpenMP thread count (ignored in a build without OpenMP).

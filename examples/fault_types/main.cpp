@@ -3,11 +3,12 @@
 //
 //   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
 //               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
-//               [--beam-every 0] [--full] [--batch] [--check] [--check-error]
-//               [--checkpoint-every S] [--resume CHECKPOINT]
+//               [--beam-every 0] [--grain-d 0.04] [--seed 2] [--full] [--batch] [--check]
+//               [--check-error] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the width to
-// 0.5 m; the ground stays 1 m deep, grains 4 cm, the pipe 0.125 m. --full is the paper's box (14 x
+// 0.5 m; the ground stays 1 m deep, grains 4 cm (--grain-d; --seed jitters their lattice another
+// way, for ensembles of packings), the pipe 0.125 m. --full is the paper's box (14 x
 // 1 x 1 m, about 250,000 grains of 4 cm at the settled porosity) and offset (0.30 m). --batch runs the
 // paper's nine cases (vertical, reverse, normal at burial 0.3, 0.6, 0.9 m) one after the other, each
 // in its own folder, and prints their key numbers in one table (batch.csv). --check exits non-zero
@@ -47,6 +48,8 @@ using SpringPipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::S
 struct Options {
   std::string fault = "reverse", out = "out/fault_types";
   double scale = 0.2, burial_m = 0.6, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05, dt_fraction = 0.2;
+  double grain_d_m = 0.040;  ///< paper 002's 4 cm; other sizes for the grain-size sweep (bench/diameter_sweep.sh)
+  unsigned seed = 2;         ///< the lattice's jitter (an ensemble of packings)
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   bool full = false, batch = false, check = false, check_error = false;
   examples::CheckpointOptions checkpoints;
@@ -77,7 +80,7 @@ struct CaseResult {
 };
 
 // paper 002 tables 1 and 2; HDPE density not given (950 kg/m^3, REFERENCES.md)
-constexpr double grain_d = 0.040, grain_density = 2400.0, grain_e = 3.0e7, grain_nu = 0.15, phi_deg = 35.0;
+constexpr double grain_density = 2400.0, grain_e = 3.0e7, grain_nu = 0.15, phi_deg = 35.0;
 constexpr double pipe_d = 0.125, pipe_t = 0.0114, pipe_e = 1.0e9, pipe_nu = 0.46, pipe_density = 950.0, coating_f = 0.6;
 
 template <class G>
@@ -92,9 +95,9 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   soil.integrator.coefficient = 0.2;  // Yade's usual NewtonIntegrator damping (not in the paper)
   soil.time_step.recommended_fraction = o.dt_fraction;
   // grains on a jittered lattice, none inside the pipe; about 1.57 x the settled height
-  std::mt19937 rng(2);
+  std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const double r = 0.5 * grain_d, a = 2.1 * 1.1 * r;
+  const double r = 0.5 * o.grain_d_m, a = 2.1 * 1.1 * r;
   for (double z = lo.z() + a / 2; z < lo.z() + 1.57 * height; z += a)
     for (double y = lo.y() + a / 2; y < hi.y() - a / 2; y += a)
       for (double x = lo.x() + a / 2; x < hi.x() - a / 2; x += a) {
@@ -116,7 +119,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   const auto n = sim.soil.particles.size();
   std::printf("fault_types (paper 002, %s fault, scale %.2f): box %.2f x %.2f m, %zu grains of %.0f mm, pipe D %.3f m at z = %.2f m "
               "(burial %.2f m), %d elements, offset %.2f m at 0.5 m/s after %.2f s of settling, dt %.3g s, pipe every %d steps\n",
-              o.fault.c_str(), o.full ? 1.0 : o.scale, length, width, n, 1000 * grain_d, pipe_d, pipe_z, o.burial_m, elements,
+              o.fault.c_str(), o.full ? 1.0 : o.scale, length, width, n, 1000 * o.grain_d_m, pipe_d, pipe_z, o.burial_m, elements,
               o.offset_m, o.settle_s, sim.soil.dt_s(), sim.beam_every());
   std::fflush(stdout);
   std::filesystem::create_directories(o.out);
@@ -168,7 +171,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   }
   series.write();
   node_history.write();
-  if (checkpoints.stopped(sim)) {
+  if (checkpoints.save_if_stopped(sim)) {
     CaseResult stopped;
     stopped.exit_code = checkpoints.exit_code();
     return stopped;
@@ -218,6 +221,8 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   if (!io::run_gnuplot(o.out + "/fault_types.plt", plot)) std::printf("(gnuplot missing: fault_types.plt left for later)\n");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("wall time %.0f s\n", result.wall_s);
+  std::printf("key: moment_foot=%.6g moment_hanging=%.6g axial=%.6g grains=%zu dt_s=%.6g beam_every=%d wall_s=%.3f\n", d.moment_foot_nm,
+              d.moment_hanging_nm, d.axial_n, n, sim.soil.dt_s(), sim.beam_every(), result.wall_s);
   return result;
 }
 
@@ -256,16 +261,19 @@ int main(int argc, char** argv) {
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--grain-d") o.grain_d_m = args.number();
+      else if (key == "--seed") o.seed = args.seed();
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --dt-fraction, --beam-every, "
-                                         "--full, --batch, --check, --check-error, --checkpoint-every, --resume");
+                                         "--grain-d, --seed, --full, --batch, --check, --check-error, --checkpoint-every, --resume");
     }
     if (o.full) {
       o.scale = 1.0;
       o.offset_m = 0.30;
     }
     check::in_range("--scale", o.scale, 0.05, 1.0, "[0.05, 1]");
+    check::in_range("--grain-d", o.grain_d_m, 0.01, 0.08, "[0.01, 0.08] m");
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     if (o.batch && !o.checkpoints.resume.empty())

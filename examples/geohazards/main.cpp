@@ -198,7 +198,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     checkpoints.observe(s);
   };
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
-  if (checkpoints.stopped(sim)) {
+  if (checkpoints.save_if_stopped(sim)) {
     series.write();
     return {checkpoints.exit_code()};
   }

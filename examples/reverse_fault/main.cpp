@@ -200,7 +200,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
-  if (checkpoints.stopped(sim)) {
+  if (checkpoints.save_if_stopped(sim)) {
     series.write();
     return {out, checkpoints.exit_code()};
   }
