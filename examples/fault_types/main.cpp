@@ -3,7 +3,7 @@
 //
 //   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
 //               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
-//               [--beam-every 0] [--grain-d 0.04] [--seed 2] [--full] [--batch] [--check]
+//               [--beam-every 0] [--grain-d 0.04] [--seed 2] [--threads N] [--full] [--batch] [--check]
 //               [--check-error] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the width to
@@ -263,10 +263,11 @@ int main(int argc, char** argv) {
       else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
       else if (key == "--grain-d") o.grain_d_m = args.number();
       else if (key == "--seed") o.seed = args.seed();
+      else if (key == "--threads") args.threads();
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --dt-fraction, --beam-every, "
-                                         "--grain-d, --seed, --full, --batch, --check, --check-error, --checkpoint-every, --resume");
+                                         "--grain-d, --seed, --threads, --full, --batch, --check, --check-error, --checkpoint-every, --resume");
     }
     if (o.full) {
       o.scale = 1.0;

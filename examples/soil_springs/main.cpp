@@ -3,13 +3,14 @@
 // kinematics (the axial force bends the pipe, paper 002 sec. 3.5.2).
 //
 //   soil_springs [--paper 002|003|all] [--elements-002 280] [--elements-003 150] [--increments 60]
-//                [--porosity-002 0.49] [--small-displacement] [--out out/soil_springs]
+//                [--porosity-002 0.49] [--small-displacement] [--hyperbolic] [--threads N] [--out out/soil_springs]
 //
 // Paper 002: HDPE pipe (D 0.125 m, t 0.0114 m, E 1 GPa) 14 m long, ends fixed to the box walls,
 // vertical dislocation and 45 deg reverse and normal faults at burial 0.3 / 0.6 / 0.9 m, offset
 // 0.30 m. Paper 003: UPVC pipe 1.5 m, ends held in translation to their box segment, uplift of the
 // right 500 mm to 100 mm, settlement 25 and 50 mm over the central 500 mm, landslide 100 mm.
 // Writes one profile CSV per case, summary CSVs and PNG plots; prints the peaks beside the paper's.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -20,6 +21,8 @@
 #include <pipedem/io.hpp>
 #include <pipedem/simulator.hpp>
 #include <pipedem/soil.hpp>
+
+#include "../common/cli.hpp"
 
 namespace {
 using namespace pipedem;
@@ -221,34 +224,34 @@ void paper003(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string k = argv[a];
-    auto value = [&] {
-      if (a + 1 >= argc) throw input_error(k, "missing", "a value");
-      return std::string(argv[++a]);
+  try {
+    examples::Arguments args(argc, argv);
+    // an element or increment count (its range is checked below)
+    auto count = [&] {
+      const double v = args.number();
+      if (!(v == std::floor(v) && std::abs(v) < 1e9)) throw input_error(args.key(), v, "a whole number");
+      return static_cast<int>(v);
     };
-    try {
-      if (k == "--paper") o.paper = value();
-      else if (k == "--out") o.out = value();
-      else if (k == "--elements-002") o.elements_002 = std::stoi(value());
-      else if (k == "--elements-003") o.elements_003 = std::stoi(value());
-      else if (k == "--increments") o.increments = std::stoi(value());
-      else if (k == "--porosity-002") o.porosity_002 = std::stod(value());
+    while (args.next()) {
+      const std::string& k = args.key();
+      if (k == "--paper") o.paper = args.value();
+      else if (k == "--out") o.out = args.value();
+      else if (k == "--elements-002") o.elements_002 = count();
+      else if (k == "--elements-003") o.elements_003 = count();
+      else if (k == "--increments") o.increments = count();
+      else if (k == "--porosity-002") o.porosity_002 = args.number();
       else if (k == "--small-displacement") o.small_displacement = true;
       else if (k == "--hyperbolic") o.hyperbolic = true;
-      else {
-        std::fprintf(stderr, "unknown option %s\n", k.c_str());
-        return 2;
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "%s\n", e.what());
-      return 2;
+      else if (k == "--threads") args.threads();
+      else
+        throw input_error("option", k, "--paper, --out, --elements-002, --elements-003, --increments, --porosity-002, --small-displacement, "
+                                       "--hyperbolic, --threads");
     }
-  }
-  try {
     if (o.paper != "002" && o.paper != "003" && o.paper != "all") throw input_error("--paper", o.paper, "002, 003 or all");
-    if (o.increments < 1) throw input_error("--increments", o.increments, ">= 1");
     check::in_range("--porosity-002", o.porosity_002, 0.0, 0.99, "[0, 0.99)");
+    check::in_range("--elements-002", o.elements_002, 8, 100000, "[8, 1e5] elements");
+    check::in_range("--elements-003", o.elements_003, 8, 100000, "[8, 1e5] elements");
+    check::in_range("--increments", o.increments, 1, 100000, "[1, 1e5]");
     std::filesystem::create_directories(o.out);
     if (o.paper != "003") paper002(o);
     if (o.paper != "002") paper003(o);
