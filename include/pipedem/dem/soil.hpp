@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "pipedem/contact/concepts.hpp"
@@ -118,8 +119,9 @@ struct TimeStepSettings {
 ///
 /// Set the public members, add particles and walls, then call step() or run(): the first step
 /// validates everything (input_error names the field) and builds the contact list.
-/// One step: kick-drift, rebuild if some particle moved more than half the skin, pair forces into
-/// pair arrays in parallel, a per-particle gather in a fixed order, gravity, closing kick.
+/// One step: kick-drift with the rebuild check in one pass, rebuild if some particle moved more
+/// than half the skin, pair forces into pair arrays in parallel, a per-particle gather in a fixed
+/// order with gravity and (when nothing else adds forces) the closing kick in the same pass.
 template <contact::ContactLaw Law, class Rolling = none, integrate::Integrator Integrator = integrate::VelocityVerlet,
           search::ContactSearch Search = search::VerletCells, class Cohesion = none, class Periodic = none,
           class Energy = none>
@@ -236,7 +238,7 @@ class Soil {
     prepared_ = true;
     rebuild();
     if constexpr (tracks_energy) energy_.sums = EnergyBudget{};
-    compute_forces(0.5 * time_step.time_step_s);  // the first forces act in one half kick only
+    compute_forces<false>(0.5 * time_step.time_step_s);  // the first forces act in one half kick only
     if constexpr (tracks_energy) energy_before_external();
     add_forces(particles);
     if constexpr (tracks_energy) {
@@ -251,30 +253,35 @@ class Soil {
     }
   }
 
+  /// The add_forces of a step without other bodies: the closing kick then joins the gather.
+  struct NoExternalForces {
+    void operator()(ParticleSet&) const {}
+  };
+
   /// \brief Advance one step.
-  void step() {
-    step([](ParticleSet&) {});
-  }
+  void step() { step(NoExternalForces{}); }
   /// \brief Advance one step; `add_forces(particles)` adds forces of other bodies (a pipe) to
   /// force_n and torque_nm after the soil's own gather and before the closing half of the integrator.
   template <class AddForces>
   void step(AddForces&& add_forces) {
     if (!prepared_ || particles.size() != prepared_size_) prepare(add_forces);
     const double dt = time_step.time_step_s;
-    integrator.first_half(particles, dt);
-    // the last evaluation's forces did their opening half kick v^n -> v^{n+1/2}: work F . (v^n + v^{n+1/2}) dt / 4,
-    // whose v^n part the closing kick added already
-    if constexpr (tracks_energy) energy_kick_work(0.25 * dt, [&](Eigen::Index i) {
-      return std::pair<Vec3, Vec3>(particles.velocity_mps.col(i), particles.spin_radps.col(i));
-    });
     for (std::size_t w = 0; w < walls.size(); ++w) {
       walls[w].point_m += dt * walls[w].velocity_mps;
       wall_travel_m_ = std::max(wall_travel_m_, (walls[w].point_m - wall_reference_[w]).norm());
     }
     ++steps_;
     time_s_ += dt;
-    if (needs_rebuild()) rebuild();
-    compute_forces(dt);
+    const bool rebuild_now = open_step(dt);
+    // the last evaluation's forces did their opening half kick v^n -> v^{n+1/2}: work F . (v^n + v^{n+1/2}) dt / 4,
+    // whose v^n part the closing kick added already
+    if constexpr (tracks_energy) energy_kick_work(0.25 * dt, [&](Eigen::Index i) {
+      return std::pair<Vec3, Vec3>(particles.velocity_mps.col(i), particles.spin_radps.col(i));
+    });
+    if (rebuild_now) rebuild();
+    constexpr bool close_in_gather = !tracks_energy && std::is_same_v<std::remove_cvref_t<AddForces>, NoExternalForces>;
+    compute_forces<close_in_gather>(dt);
+    if constexpr (close_in_gather) return;
     if constexpr (tracks_energy) energy_before_external();
     add_forces(particles);
     if constexpr (tracks_energy) {
@@ -286,7 +293,7 @@ class Soil {
       energy_.half_velocity_mps = particles.velocity_mps;
       energy_.half_spin_radps = particles.spin_radps;
     }
-    integrator.second_half(particles, dt);
+    close_step(dt);
     if constexpr (tracks_energy) {
       if constexpr (integrator_changes_forces) {
         energy_.removed_n -= particles.force_n;
@@ -501,14 +508,18 @@ class Soil {
     return best;
   }
 
-  bool needs_rebuild() {
+  /// The integrator's opening half of every particle and, in the same pass, what decides a rebuild:
+  /// whether some particle moved more than half the skin since the last one (with the walls'
+  /// travel), and whether the state turned non-finite or a particle runs away (instability_error).
+  bool open_step(double dt) {
     const auto n = static_cast<std::int64_t>(particles.size());
-    const double dt2 = time_step.time_step_s * time_step.time_step_s, runaway_fraction = time_step.runaway_fraction;
+    const double dt2 = dt * dt, runaway_fraction = time_step.runaway_fraction;
     double max_sq = 0.0;
     bool bad = false, runaway = false;
 #pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad, runaway)
     for (std::int64_t k = 0; k < n; ++k) {
       const auto i = static_cast<Eigen::Index>(k);
+      integrator.first_half(particles, i, dt);
       const double d = (particles.position_m.col(i) - reference_.col(i)).squaredNorm();
       const double v2 = particles.velocity_mps.col(i).squaredNorm();
       bad = bad || !std::isfinite(d) || !std::isfinite(v2);
@@ -518,6 +529,13 @@ class Soil {
     if (bad) report_non_finite();
     if (runaway) report_runaway();
     return std::sqrt(max_sq) + wall_travel_m_ > 0.5 * search.skin_m() || search.skin_m() == 0.0;
+  }
+
+  /// The integrator's closing half of every particle (after other bodies added their forces).
+  void close_step(double dt) {
+    const auto n = static_cast<std::int64_t>(particles.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t k = 0; k < n; ++k) integrator.second_half(particles, static_cast<Eigen::Index>(k), dt);
   }
 
   /// Stops the run while the state is still finite, so that the observers can write it.
@@ -826,7 +844,9 @@ class Soil {
   }
 
   /// Contact forces of the current state; `wall_dt` is the time over which they act (for the work
-  /// of moving walls in an energy-tracking soil).
+  /// of moving walls in an energy-tracking soil). With Close, each particle also takes its closing
+  /// half step as soon as its forces are summed (the step's dt is then wall_dt).
+  template <bool Close>
   void compute_forces([[maybe_unused]] double wall_dt) {
     const double dt = time_step.time_step_s;
     if constexpr (tracks_energy) energy_resize();
@@ -861,6 +881,7 @@ class Soil {
         particles.force_n.col(i) = f;
         particles.torque_nm.col(i) = t;
         if constexpr (tracks_energy) energy_gather(k);
+        if constexpr (Close) integrator.second_half(particles, i, wall_dt);
       }
     }
     if constexpr (tracks_energy) energy_tally(wall_dt);

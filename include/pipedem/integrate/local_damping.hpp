@@ -2,7 +2,6 @@
 /// \file
 /// \brief Local non-viscous damping (Cundall 1987), as Yade's NewtonIntegrator damping (paper 004: 0.2).
 #include <cmath>
-#include <cstdint>
 
 #include "pipedem/core/errors.hpp"
 #include "pipedem/integrate/velocity_verlet.hpp"
@@ -19,20 +18,15 @@ struct LocalDamping {
 
   void validate() const { check::in_range("local_damping.coefficient", coefficient, 0.0, 0.999999, "[0, 1)"); }
 
-  void first_half(dem::ParticleSet& p, double dt) { inner.first_half(p, dt); }
-  void second_half(dem::ParticleSet& p, double dt) {
+  PIPEDEM_INLINE void first_half(dem::ParticleSet& p, Eigen::Index i, double dt) const { inner.first_half(p, i, dt); }
+  PIPEDEM_INLINE void second_half(dem::ParticleSet& p, Eigen::Index i, double dt) const {
     const double l = coefficient;
-    const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) {
-      const auto i = static_cast<Eigen::Index>(k);
-      for (int c = 0; c < 3; ++c) {
-        // velocity here is the half-step one: the power F v of this step
-        p.force_n(c, i) *= 1.0 - l * sign(p.force_n(c, i) * p.velocity_mps(c, i));
-        p.torque_nm(c, i) *= 1.0 - l * sign(p.torque_nm(c, i) * p.spin_radps(c, i));
-      }
+    for (int c = 0; c < 3; ++c) {
+      // velocity here is the half-step one: the power F v of this step
+      p.force_n(c, i) *= 1.0 - l * sign(p.force_n(c, i) * p.velocity_mps(c, i));
+      p.torque_nm(c, i) *= 1.0 - l * sign(p.torque_nm(c, i) * p.spin_radps(c, i));
     }
-    inner.second_half(p, dt);
+    inner.second_half(p, i, dt);
   }
 
  private:

@@ -1,28 +1,21 @@
 #pragma once
 /// \file
 /// \brief Velocity Verlet for translation and rotation of spheres.
-#include <cstdint>
-
 #include "pipedem/dem/particle_set.hpp"
 
 namespace pipedem::integrate {
 
 /// \brief Kick-drift-kick (Swope et al. 1982): v += F/m dt/2, x += v dt, forces, v += F/m dt/2; the
 /// same for the spin with torque / inertia. Forces therefore see the half-step velocity.
+/// One particle per call: the soil runs the loop, fused with its own passes over the particles.
 struct VelocityVerlet {
-  void first_half(dem::ParticleSet& p, double dt) const {
-    const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) {
-      kick(p, static_cast<Eigen::Index>(k), 0.5 * dt);
-      p.position_m.col(static_cast<Eigen::Index>(k)) += dt * p.velocity_mps.col(static_cast<Eigen::Index>(k));
-    }
+  /// Opening half of particle i: kick by the last forces, then drift to the next position.
+  PIPEDEM_INLINE void first_half(dem::ParticleSet& p, Eigen::Index i, double dt) const {
+    kick(p, i, 0.5 * dt);
+    p.position_m.col(i) += dt * p.velocity_mps.col(i);
   }
-  void second_half(dem::ParticleSet& p, double dt) const {
-    const auto n = static_cast<std::int64_t>(p.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) kick(p, static_cast<Eigen::Index>(k), 0.5 * dt);
-  }
+  /// Closing half of particle i: kick by its new force and torque.
+  PIPEDEM_INLINE void second_half(dem::ParticleSet& p, Eigen::Index i, double dt) const { kick(p, i, 0.5 * dt); }
 
  private:
   /// v += F/m h, w += T/I h for particle i.
