@@ -9,6 +9,7 @@ option(PIPEDEM_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(PIPEDEM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 option(PIPEDEM_CONSUMER_TESTS "Test a consumer project against the installed package and add_subdirectory" ${PROJECT_IS_TOP_LEVEL})
 option(PIPEDEM_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(PIPEDEM_NATIVE "Compile the project's own tests, examples and benchmarks for this machine's CPU (-march=native)" OFF)
 
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nanoflann CONFIG REQUIRED)
@@ -21,6 +22,14 @@ target_include_directories(pipedem INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pipedem INTERFACE cxx_std_20)
 target_link_libraries(pipedem INTERFACE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)
+
+# For this machine only (AVX2 and FMA where it has them); the results are then not bitwise those of
+# a generic build, but still the same for any thread count. Consumers choose their own flags.
+if(PIPEDEM_NATIVE)
+  # GCC 12 warns of an uninitialised variable inside its own avx512fintrin.h when Eigen uses
+  # AVX-512 (a false positive; our -Werror would stop the build)
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
+endif()
 
 # Warnings for the project's own programs (not forced on consumers).
 add_library(pipedem_warnings INTERFACE)

@@ -845,7 +845,7 @@ class Soil {
 
   /// Contact forces of the current state; `wall_dt` is the time over which they act (for the work
   /// of moving walls in an energy-tracking soil). With Close, each particle also takes its closing
-  /// half step as soon as its forces are summed (the step's dt is then wall_dt).
+  /// half step as soon as its forces are summed.
   template <bool Close>
   void compute_forces([[maybe_unused]] double wall_dt) {
     const double dt = time_step.time_step_s;
@@ -881,7 +881,7 @@ class Soil {
         particles.force_n.col(i) = f;
         particles.torque_nm.col(i) = t;
         if constexpr (tracks_energy) energy_gather(k);
-        if constexpr (Close) integrator.second_half(particles, i, wall_dt);
+        if constexpr (Close) integrator.second_half(particles, i, dt);
       }
     }
     if constexpr (tracks_energy) energy_tally(wall_dt);
