@@ -51,6 +51,32 @@ TEST_CASE("Verlet pairs with a skin give the same bits as a search at every step
   CHECK(same_bits(test::by_id(verlet, verlet.particles.spin_radps), test::by_id(every, every.particles.spin_radps)));
 }
 
+TEST_CASE("the closing half taken in the gather pass gives the bits of its own pass") {
+  // step() closes each particle right after its sum; step(add_forces) with a callable that adds
+  // nothing closes in a pass of its own, after the callable. Same arithmetic, so the same bits,
+  // with plain velocity Verlet and with local damping (which changes the forces first).
+  auto run = [](auto fused, auto separate) {
+    for (auto* s : {&fused, &separate}) {
+      configure(*s);
+      test::lattice(*s, 5, 3e-3, 5e-3);
+      s->walls[0].velocity_mps = Vec3(0, 0.05, 0);
+      if constexpr (requires { s->integrator.coefficient; }) s->integrator.coefficient = 0.3;
+    }
+    for (int k = 0; k < 10000; ++k) {
+      fused.step();
+      separate.step([](dem::ParticleSet&) {});
+    }
+    CHECK(fused.rebuild_count() >= 3);
+    CHECK(fused.touching_pairs() > 100);
+    CHECK(same_bits(fused.particles.position_m, separate.particles.position_m));
+    CHECK(same_bits(fused.particles.velocity_mps, separate.particles.velocity_mps));
+    CHECK(same_bits(fused.particles.spin_radps, separate.particles.spin_radps));
+  };
+  run(Frictional<search::VerletCells>{}, Frictional<search::VerletCells>{});
+  using Damped = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::LocalDamping<>, search::VerletCells>;
+  run(Damped{}, Damped{});
+}
+
 TEST_CASE("a periodic axis: the Verlet list agrees with a search at every step" * doctest::test_suite("slow")) {
   using P = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::VelocityVerlet,
                       search::BruteForce, none, walls::Periodic<0>>;
