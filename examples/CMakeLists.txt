@@ -53,6 +53,10 @@ set_target_properties(geohazards PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CUR
 # the direction at a tiny size: crown tension near the fault on the rising side at least 10 % above the compression
 add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --d-max 0.024 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_out)
+# the landslide's direction at a tiny size: the slide-facing springline most compressed in the
+# zone's middle, more than 10 % beyond its compression outside the zone
+add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide --d-min 0.02 --d-max 0.024 --check
+         --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_landslide)
 # resumed from a checkpoint taken after the bonds are made, the run ends where it would have
 add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>

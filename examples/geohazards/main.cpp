@@ -7,7 +7,7 @@
 // the fault, -0.39 % at S6, 0.25 m left of it; settlement 25 mm: +0.20 / -0.22 %, 50 mm: +0.31 /
 // -0.33 %).
 //
-//   geohazards [--hazard uplift|settlement25|settlement50] [--width 0.15] [--d-min 0.012]
+//   geohazards [--hazard uplift|settlement25|settlement50|landslide] [--width 0.15] [--d-min 0.012]
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
 //              [--bond-strength 10000] [--dt-fraction 0.2] [--beam-every 0] [--packing FILE]
 //              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
@@ -18,8 +18,12 @@
 // 128 + the signal); --resume continues from it with the same options and --packing (the series,
 // frames and peaks of the resumed run start at the checkpoint: give it another --out).
 //
-// The landslide is on springs only so far (examples/soil_springs). --check-error runs the same
-// packing again at half the step with the pipe every step and prints the key numbers' differences.
+// Landslide: the side walls of the central 500 mm carry its grains 100 mm across the pipe (+y),
+// as paper 003's numerical models move the zone's soil; the ground is cut down to the landslide
+// test's burial, 70 mm above the pipe's axis, and the gauges face the slide (the -y springline).
+// --uplift sets the movement of each hazard that has one (uplift, landslide). --check-error runs
+// the same packing again at half the step with the pipe every step and prints the key numbers'
+// differences.
 //
 // --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm (about 400,000).
 // --check (uplift) exits
@@ -58,6 +62,10 @@ struct Options {
 // table 1 (the pipe) is empty in our text: DN50 UPVC, D 50 mm, wall 2.4 mm, E 3.0 GPa, 1400 kg/m^3
 // (REFERENCES.md)
 constexpr double box_length = 1.5, soil_height = 0.5, pipe_z = 0.2, fault_x = 1.0, bulk_density = 1631.0;
+constexpr double slide_burial = 0.07;  // paper 003's landslide test: the pipe's axis 70 mm below the surface
+
+/// The height of the ground the hazard needs: the landslide test's is cut down to its burial.
+double ground_height(const Options& o) { return o.hazard == "landslide" ? pipe_z + slide_burial : soil_height; }
 constexpr double pipe_d = 0.050, pipe_t = 0.0024, pipe_e = 3.0e9, pipe_density = 1400.0;
 // not from the paper (it modelled the soil by SPH and springs, not DEM): Cundall-Strack E 50 MPa,
 // K_T/K_N 0.7, phi_micro 35 deg with Yade's rolling resistance (beta_r 0.15, eta_r 1.0) as paper
@@ -90,9 +98,10 @@ dem::Packing build_packing(const Options& o) {
   soil.integrator.coefficient = 0.7;
   soil.law.young_modulus_pa /= 25.0;
   soil.wall_law->young_modulus_pa /= 25.0;
-  const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, soil_height);
+  const double height = ground_height(o);
+  const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, height);
   const double cloud_fraction = 0.33, settled_fraction = 0.6;
-  const Vec3 cloud_hi(hi.x(), hi.y(), soil_height * settled_fraction / cloud_fraction);
+  const Vec3 cloud_hi(hi.x(), hi.y(), height * settled_fraction / cloud_fraction);
   soil.walls = walls::box(lo, cloud_hi, 0b011111);
   dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = 3};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
@@ -102,7 +111,7 @@ dem::Packing build_packing(const Options& o) {
                              [&] { soil.step(); }, examples::settle_progress(0.05));
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   auto& p = soil.particles;
-  p.erase_if([&](index_t i) { return p.position_m(2, i) > soil_height; });
+  p.erase_if([&](index_t i) { return p.position_m(2, i) > height; });
   dem::remove_inside(p, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_d});
   // the grains' density chosen so that the bulk density is the silty sand's (REFERENCES.md:
   // 1631 / (1 - porosity)), from the porosity below the pipe
@@ -118,22 +127,26 @@ dem::Packing build_packing(const Options& o) {
   return {p, lo, hi};
 }
 
+/// The strain where the paper's gauges are: the crown, or for the landslide the springline that
+/// faces the slide (-y).
+double gauged(const beam::ProfilePoint& q, bool slide) { return slide ? q.springline_minus_y_strain : q.crown_strain; }
+
 struct CrownPeaks {
   double tension = 0, tension_x = 0, compression = 0, compression_x = 0;
 };
-CrownPeaks crown_peaks(const Pipe& pipe) {
+CrownPeaks crown_peaks(const Pipe& pipe, bool slide) {
   CrownPeaks c;
   for (const auto& q : beam::pipe_profile(pipe)) {
-    if (q.crown_strain > c.tension) c.tension = q.crown_strain, c.tension_x = q.x_m;
-    if (q.crown_strain < c.compression) c.compression = q.crown_strain, c.compression_x = q.x_m;
+    if (gauged(q, slide) > c.tension) c.tension = gauged(q, slide), c.tension_x = q.x_m;
+    if (gauged(q, slide) < c.compression) c.compression = gauged(q, slide), c.compression_x = q.x_m;
   }
   return c;
 }
-/// The crown strain nearest to x along the pipe.
-double crown_at(const Pipe& pipe, double x) {
+/// The gauged strain nearest to x along the pipe.
+double crown_at(const Pipe& pipe, double x, bool slide) {
   double best = 1e300, e = 0;
   for (const auto& q : beam::pipe_profile(pipe))
-    if (std::abs(q.x_m - x) < best) best = std::abs(q.x_m - x), e = q.crown_strain;
+    if (std::abs(q.x_m - x) < best) best = std::abs(q.x_m - x), e = gauged(q, slide);
   return e;
 }
 
@@ -147,6 +160,7 @@ struct RunResult {
 template <class G>
 RunResult run(const Options& o, const dem::Packing& packing, const G& fault, double amount_m, double settle_s,
               std::chrono::steady_clock::time_point t0) {
+  const bool slide = o.hazard == "landslide";
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
   soil.time_step.recommended_fraction = o.dt_fraction;
@@ -180,9 +194,9 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
       bonded = true;
     }
-    const auto c = crown_peaks(s.pipe());
+    const auto c = crown_peaks(s.pipe(), slide);
     const double up = s.ground_amount_m();
-    series.add({s.time_s(), up, c.tension, c.compression, crown_at(s.pipe(), 5 * gauge_spacing), crown_at(s.pipe(), 7 * gauge_spacing),
+    series.add({s.time_s(), up, c.tension, c.compression, crown_at(s.pipe(), 5 * gauge_spacing, slide), crown_at(s.pipe(), 7 * gauge_spacing, slide),
                 static_cast<double>(s.pipe_contacts().touching())});
     // the pipe at a quarter, half and all of the movement
     if (profile <= 3 && up >= fractions[profile - 1] * amount_m - 1e-9) {
@@ -204,40 +218,58 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   }
   observe(sim);
   series.write();
+  // the run ends within a step of the full movement, which the last observation may fall short of
+  if (profile == 3) beam::write_pipe_profile(o.out + "/profile_100pct.csv", sim.pipe());
   beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
 
-  const auto c = crown_peaks(sim.pipe());
+  const auto c = crown_peaks(sim.pipe(), slide);
   auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
   // the measured peaks (paper 003; REFERENCES.md): uplift at S8 and S6, settlement without positions
   const bool uplift = o.hazard == "uplift";
   const double paper_t = uplift ? 1.12 : o.hazard == "settlement50" ? 0.31 : 0.20;
   const double paper_c = uplift ? -0.39 : o.hazard == "settlement50" ? -0.33 : -0.22;
   std::printf("\n%-40s %12s %10s %8s\n", ("at the full " + o.hazard).c_str(), "pipedem", "paper", "diff %");
-  std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, paper_t, rel(100 * c.tension, paper_t));
-  std::printf("%-40s %12.2f %10s\n", "  at x, m", c.tension_x, uplift ? "1.05" : "");
-  std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, paper_c, rel(100 * c.compression, paper_c));
-  std::printf("%-40s %12.2f %10s\n", "  at x, m", c.compression_x, uplift ? "0.75" : "");
-  std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * crown_at(sim.pipe(), 0.75), "");
-  std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * crown_at(sim.pipe(), 1.05), "");
-  std::printf("(band at the reference resolution: %s within 30 %% of the measured)\n", uplift ? "peak tension" : "both peaks");
+  const std::string gauge = slide ? "-y springline" : "crown";
+  if (slide) {  // paper 003 plots the measured landslide strains (fig. 12) but its text gives no values
+    std::printf("%-40s %12.3f %10s\n", "peak -y springline tension, %", 100 * c.tension, "-");
+    std::printf("%-40s %12.2f\n", "  at x, m", c.tension_x);
+    std::printf("%-40s %12.3f %10s\n", "peak -y springline compression, %", 100 * c.compression, "-");
+    std::printf("%-40s %12.2f\n", "  at x, m", c.compression_x);
+    std::printf("%-40s %12.3f\n", "-y springline strain at x 0.75 m, %", 100 * crown_at(sim.pipe(), 0.75, slide));
+    std::printf("(paper 003 gives no landslide strains in its text: compare with the ALA springs, soil_springs --paper 003)\n");
+  } else {
+    std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, paper_t, rel(100 * c.tension, paper_t));
+    std::printf("%-40s %12.2f %10s\n", "  at x, m", c.tension_x, uplift ? "1.05" : "");
+    std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, paper_c, rel(100 * c.compression, paper_c));
+    std::printf("%-40s %12.2f %10s\n", "  at x, m", c.compression_x, uplift ? "0.75" : "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * crown_at(sim.pipe(), 0.75, slide), "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * crown_at(sim.pipe(), 1.05, slide), "");
+    std::printf("(band at the reference resolution: %s within 30 %% of the measured)\n", uplift ? "peak tension" : "both peaks");
+  }
   io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});
   if (uplift) measured.add({0.75, -0.39}), measured.add({1.05, 1.12});  // S6 and S8 at 100 mm
-  else measured.add({0.0, paper_t}), measured.add({box_length, paper_t}), measured.add({0.0, paper_c}), measured.add({box_length, paper_c});
+  else if (!slide) measured.add({0.0, paper_t}), measured.add({box_length, paper_t}), measured.add({0.0, paper_c}), measured.add({box_length, paper_c});
   measured.write();
-  const std::string what = uplift ? "uplift of the right block by " + std::to_string(static_cast<int>(std::lround(1e3 * o.uplift_m))) + " mm"
-                                  : "settlement of the central 500 mm, " + o.hazard.substr(10) + " mm";
+  const std::string mm = std::to_string(static_cast<int>(std::lround(1e3 * o.uplift_m))) + " mm";
+  const std::string what = uplift  ? "uplift of the right block by " + mm
+                           : slide ? "landslide of the central 500 mm by " + mm + " across the pipe"
+                                   : "settlement of the central 500 mm, " + o.hazard.substr(10) + " mm";
+  const std::string column = slide ? "13" : "10";
   const std::string plot =
       "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
-      "set title 'paper 003: crown strain along the pipe, " + what + " (DEM, scaled)'\n"
-      "set xlabel 'x [m] from the left end'\nset ylabel 'crown strain [%]'\nset grid\n" +
+      "set title 'paper 003: " + gauge + " strain along the pipe, " + what + " (DEM, scaled)'\n"
+      "set xlabel 'x [m] from the left end'\nset ylabel '" + gauge + " strain [%]'\nset grid\n" +
       (uplift ? "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : "") +
-      "plot 'profile_25pct.csv' using 3:($10*100) with lines lw 2 title '25 %', "
-      "'profile_50pct.csv' using 3:($10*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($10*100) with lines lw 2 "
-      "title '100 %', 'measured.csv' using 1:2 with " + (uplift ? "points pt 7 ps 1.5" : "points pt 2 ps 1.5") +
-      " title 'paper 003, measured peaks at the full movement'\n";
+      (slide ? "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2\nset arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : "") +
+      "plot 'profile_25pct.csv' using 3:($" + column + "*100) with lines lw 2 title '25 %', "
+      "'profile_50pct.csv' using 3:($" + column + "*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($" + column +
+      "*100) with lines lw 2 title '100 %'" +
+      (slide ? std::string("\n")
+             : ", 'measured.csv' using 1:2 with " + std::string(uplift ? "points pt 7 ps 1.5" : "points pt 2 ps 1.5") +
+                   " title 'paper 003, measured peaks at the full movement'\n");
   if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  RunResult result{0, c.tension, c.compression, crown_at(sim.pipe(), 0.75), crown_at(sim.pipe(), 1.05)};
+  RunResult result{0, c.tension, c.compression, crown_at(sim.pipe(), 0.75, slide), crown_at(sim.pipe(), 1.05, slide)};
   if (o.check && uplift) {
     // the direction: tension on the rising side near the fault, above the compression
     double t = 0;
@@ -245,6 +277,19 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       if (q.x_m > fault_x - 0.05 && q.x_m < fault_x + 0.25) t = std::max(t, q.crown_strain);
     if (!(t > 1.1 * -c.compression)) {
       std::fprintf(stderr, "check failed: crown tension %.3g near the fault on the rising side, compression %.3g\n", t, c.compression);
+      result.exit_code = 2;
+    }
+  }
+  if (o.check && slide) {
+    // the direction (paper 003, sec. 5.3): the slide-facing side most compressed in the middle of
+    // the zone, more than 10 % beyond its compression anywhere outside the zone
+    double inside = 0, outside = 0;
+    for (const auto& q : beam::pipe_profile(sim.pipe())) {
+      if (q.x_m > 0.6 && q.x_m < 0.9) inside = std::min(inside, gauged(q, true));
+      if (q.x_m < 0.5 || q.x_m > 1.0) outside = std::min(outside, gauged(q, true));
+    }
+    if (!(inside < 1.1 * outside && inside < 0.0)) {
+      std::fprintf(stderr, "check failed: -y springline compression %.3g in the zone's middle, %.3g outside the zone\n", inside, outside);
       result.exit_code = 2;
     }
   }
@@ -256,6 +301,14 @@ RunResult run_hazard(const Options& o, const dem::Packing& packing, std::chrono:
   const double settle_s = 0.1;  // the pipe's contacts settle, then the bonds form
   if (o.hazard == "uplift")
     return run(o, packing, ground::VerticalDislocation{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}}, o.uplift_m, settle_s, t0);
+  if (o.hazard == "landslide") {
+    // paper 003's landslide test buries the pipe 70 mm (to its axis): the ground above is cut away
+    dem::Packing cut = packing;
+    const double top = ground_height(o);
+    cut.particles.erase_if([&](index_t i) { return cut.particles.position_m(2, i) > top; });
+    cut.hi_m.z() = top;
+    return run(o, cut, ground::Landslide{0.5, 1.0, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}}, o.uplift_m, settle_s, t0);
+  }
   const bool deep = o.hazard == "settlement50";
   // the paper's fits of the measured base settlement over the central 500 mm (REFERENCES.md),
   // reached at the same mean rate as the uplift
@@ -272,9 +325,10 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     examples::Arguments args(argc, argv);
+    bool width_given = false;
     while (args.next()) {
       const std::string& key = args.key();
-      if (key == "--width") o.width_m = args.number();
+      if (key == "--width") o.width_m = args.number(), width_given = true;
       else if (key == "--d-min") o.d_min_m = args.number();
       else if (key == "--d-max") o.d_max_m = args.number();
       else if (key == "--uplift") o.uplift_m = args.number();
@@ -294,21 +348,26 @@ int main(int argc, char** argv) {
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
                                          "--beam-every, --packing, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
     }
-    if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50")
-      throw input_error("--hazard", o.hazard, "uplift, settlement25 or settlement50");
+    if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50" && o.hazard != "landslide")
+      throw input_error("--hazard", o.hazard, "uplift, settlement25, settlement50 or landslide");
     check::positive("--uplift", o.uplift_m);
     check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
     check::non_negative("--bond-strength", o.bond_strength_pa);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     if (!(o.d_max_m >= o.d_min_m && o.d_min_m > 0.002)) throw input_error("--d-min, --d-max", o.d_min_m, "0.002 < d_min <= d_max");
+    // the landslide's side walls carry the zone's grains across: the paper's full width by default,
+    // so that the wall behind the pipe stops more than two grains short of it
+    if (o.hazard == "landslide" && !width_given) o.width_m = 0.5;
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
+    if (o.hazard == "landslide" && !(0.5 * o.width_m > 0.5 * pipe_d + o.uplift_m + 2 * o.d_max_m))
+      throw input_error("--width", o.width_m, "> D + 2 (movement + 2 d_max) for the landslide: its moving side wall must stop short of the pipe");
     std::filesystem::create_directories(o.out);
     std::printf("geohazards (paper 003, %s): sandbox %.2f x %.2f m, %.2f m of grains %.0f-%.0f mm (Cundall-Strack E %.0f MPa, phi %.0f deg, "
                 "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); the right block (x > %.2f m) "
-                "rises %.0f mm at %.2f m/s (or the centre settles)\n",
-                o.hazard.c_str(), box_length, o.width_m, soil_height, 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
-                pipe_t, pipe_e / 1e9, pipe_z, soil_height - pipe_z, fault_x, 1e3 * o.uplift_m, o.speed_mps);
+                "rises %.0f mm at %.2f m/s (or the centre settles, or slides across)\n",
+                o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
+                pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, fault_x, 1e3 * o.uplift_m, o.speed_mps);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto r = run_hazard(o, packing, t0);

@@ -108,6 +108,34 @@ TEST_CASE("container parts: the floor is cut at the fault's trace and each piece
   CHECK(fastest == doctest::Approx(0.049).epsilon(0.01));  // the central strips sink at ~W(0) per second
 }
 
+TEST_CASE("landslide container: the zone's side pieces move across, the floor stays whole") {
+  Landslide l{0.5, 1.0, {0.5, 0.1}};
+  const auto parts = l.container(Vec3(0, -0.075, 0), Vec3(1.5, 0.075, 0.3));
+  CHECK(parts.size() == 2 + 6 + 1);  // two end walls, three pieces per side, the floor
+  int moving = 0;
+  for (const auto& p : parts) {
+    if (p.velocity_mps.norm() > 0.0) {
+      ++moving;
+      CHECK(p.velocity_mps.y() == doctest::Approx(0.5));
+      CHECK(p.wall.point_m.x() == doctest::Approx(0.75));  // the zone's middle
+      CHECK(p.wall.reach_behind_m == 0.0);
+    }
+    if (p.name == "floor") {
+      // unbounded: a grain beside the box, where the zone's grains go, still stands on it
+      CHECK(p.wall.touch(Vec3(0.75, 0.2, 0.004), 0.005).overlap_m == doctest::Approx(0.001));
+      CHECK(p.velocity_mps.norm() == 0.0);
+    }
+  }
+  CHECK(moving == 2);
+  // a grain that slumped in behind the moved -y piece is not touched by it
+  walls::Wall moved;
+  for (const auto& p : parts)
+    if (p.velocity_mps.norm() > 0.0 && p.wall.normal.y() > 0.0) moved = p.wall;
+  moved.point_m.y() += 0.1;
+  CHECK(moved.touch(Vec3(0.75, 0.02, 0.1), 0.005).overlap_m < 0.0);
+  CHECK(moved.touch(Vec3(0.75, 0.028, 0.1), 0.005).overlap_m == doctest::Approx(0.002));
+}
+
 TEST_CASE("bad ground input names the field") {
   CHECK_THROWS_WITH_AS(DipSlip({0, 0, 0.0, Sense::reverse, {1, 1}}).validate(), doctest::Contains("dip_slip.dip_deg"), input_error);
   CHECK_THROWS_WITH_AS(DipSlip({0, 0, 91.0, Sense::reverse, {1, 1}}).validate(), doctest::Contains("(0, 90]"), input_error);

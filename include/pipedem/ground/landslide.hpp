@@ -21,8 +21,13 @@ struct Landslide {
   Vec3 pipe_end_displacement_m(const Vec3& end, double t_s) const { return displacement_m(end, t_s); }
   double duration_s() const { return movement.duration_s(); }
 
-  /// \brief The box with its floor and both side walls cut at the zone's ends; the pieces inside
-  /// move along +y together (the sliding mass), the rest stays.
+  /// \brief The box for a DEM slide: its side walls (y faces) cut at the zone's ends, the pieces
+  /// inside moving along +y together and carrying the zone's grains with them, the rest still. The
+  /// floor stays whole and unbounded, so that no gap opens under the zone as it moves and the grains
+  /// that slump beside a moved piece or spill past a side wall's end still stand on it; the side
+  /// pieces are thin faces (reach_behind_m = 0) that hold only what is in front of them, so a grain
+  /// that slumps in behind a moved piece is not thrown back through it. Paper 003's numerical
+  /// models displace the soil of the zone (its sec. 4); here the zone's side walls do.
   std::vector<ContainerPart> container(const Vec3& lo, const Vec3& hi, unsigned mask = 0b011111) const {
     validate();
     if (!(zone_lo_x_m > lo.x() && zone_hi_x_m < hi.x())) throw input_error("landslide zone", zone_lo_x_m, "inside the box's x range");
@@ -31,15 +36,19 @@ struct Landslide {
     const auto w = walls::box(lo, hi, 0b111111);
     for (unsigned f = 0; f < 6; ++f) {
       if (!(mask & (1u << f))) continue;
-      if (f == walls::x_low || f == walls::x_high) {
-        out.push_back({w[f], Vec3::Zero(), "end wall"});
-        continue;
+      if (f == walls::y_low || f == walls::y_high) {
+        const auto a = walls::split(w[f], 0, zone_lo_x_m);
+        const auto b = walls::split(a[1], 0, zone_hi_x_m);
+        for (auto piece : {ContainerPart{a[0], Vec3::Zero(), "side, outside the slide"}, ContainerPart{b[0], v, "side, sliding mass"},
+                           ContainerPart{b[1], Vec3::Zero(), "side, outside the slide"}}) {
+          piece.wall.reach_behind_m = 0.0;
+          out.push_back(piece);
+        }
+      } else if (f == walls::z_low) {
+        out.push_back({walls::Wall::plane(lo, Vec3::UnitZ()), Vec3::Zero(), "floor"});
+      } else {
+        out.push_back({w[f], Vec3::Zero(), f == walls::z_high ? "lid" : "end wall"});
       }
-      const auto a = walls::split(w[f], 0, zone_lo_x_m);
-      const auto b = walls::split(a[1], 0, zone_hi_x_m);
-      out.push_back({a[0], Vec3::Zero(), "outside the slide"});
-      out.push_back({b[0], v, "sliding mass"});
-      out.push_back({b[1], Vec3::Zero(), "outside the slide"});
     }
     return out;
   }
