@@ -383,10 +383,11 @@ int main(int argc, char** argv) {
     const auto q = run_hazard(fine, packing, std::chrono::steady_clock::now());
     char what[96];
     std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
-    examples::print_error_estimate({{"peak crown tension", r.tension, q.tension},
-                                    {"peak crown compression", r.compression, q.compression},
-                                    {"crown strain at S6 (x 0.75 m)", r.s6, q.s6},
-                                    {"crown strain at S8 (x 1.05 m)", r.s8, q.s8}},
+    const std::string gauge = o.hazard == "landslide" ? "-y springline" : "crown";
+    examples::print_error_estimate({{"peak " + gauge + " tension", r.tension, q.tension},
+                                    {"peak " + gauge + " compression", r.compression, q.compression},
+                                    {gauge + " strain at S6 (x 0.75 m)", r.s6, q.s6},
+                                    {gauge + " strain at S8 (x 1.05 m)", r.s8, q.s8}},
                                    what);
     return 0;
   } catch (const std::exception& e) {
