@@ -178,7 +178,8 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   std::printf("%zu grains, dt %.3g s, pipe every %d steps\n", sim.soil.particles.size(), sim.soil.dt_s(), sim.beam_every());
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
 
-  io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "ground_movement_m", "crown_tension", "crown_compression", "strain_s6", "strain_s8",
+  const std::string g = slide ? "springline_minus_y" : "crown";  // the gauged surface
+  io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "ground_movement_m", g + "_tension", g + "_compression", "strain_s6", "strain_s8",
                                                   "pipe_contacts"});
   io::VtkSeries vtk(o.out, "geohazards");
   io::PipeVtkSeries pipe_vtk(o.out, "pipe");
