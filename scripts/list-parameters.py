@@ -10,6 +10,11 @@ rules = {"positive": "finite and > 0", "non_negative": "finite and >= 0", "finit
 call = re.compile(r'check::(positive|non_negative|finite|in_range)\(\s*"([^"]+)"(.*?)\);', re.S)
 error = re.compile(r'input_error\(\s*"([^"]+)"\s*,(.*?)\);', re.S)
 literal = re.compile(r'"((?:[^"\\]|\\.)*)"')
+# examples: an option read as a whole number in a range, and the shared readers of examples/common/cli.hpp
+whole = re.compile(r'"(--[\w-]+)"\)[^;]*?args\.whole\([^;"]*"([^"]+)"\)', re.S)
+reader = re.compile(r'(\w+)\(\)\s*\{[^}]*?whole\([^;"]*"([^"]+)"\)', re.S)
+readers = {"--" + name.replace("_", "-"): rule for name, rule in reader.findall((root / "examples/common/cli.hpp").read_text())}
+uses = re.compile(r'args\.(\w+)\(\)')
 
 
 def entries(path):
@@ -32,6 +37,12 @@ def entries(path):
         else:
             rule = re.sub(r"\s+", " ", args[-1]).strip()
         out.append((field, rule))
+    out += whole.findall(text)
+    if path.name == "cli.hpp":
+        out += list(readers.items())
+    else:
+        out += [("--" + name.replace("_", "-"), readers["--" + name.replace("_", "-")]) for name in uses.findall(text)
+                if "--" + name.replace("_", "-") in readers]
     seen, unique = set(), []
     for e in out:
         if e not in seen:

@@ -343,7 +343,7 @@ int main(int argc, char** argv) {
       else if (key == "--seed") o.packing_seed = args.seed();
       else if (key == "--out") o.out = args.value();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
-      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
@@ -357,7 +357,6 @@ int main(int argc, char** argv) {
     }
     check::positive("--pull", o.pull_m);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
-    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::in_range("--porosity", o.porosity, 0.3, 0.6, "[0.3, 0.6]");
     if (o.preparation != "expansion" && o.preparation != "deposition") throw input_error("--preparation", o.preparation, "expansion or deposition");
     check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");

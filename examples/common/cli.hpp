@@ -45,20 +45,23 @@ class Arguments {
   }
   /// The option's value as a number (all of it, finite).
   double number() { return pipedem::io::parse_number(key_, value()); }
-  /// --seed S: a random seed (the packing's cloud), a whole number that fits 32 bits.
-  unsigned seed() {
-    const double s = number();
-    if (!(s >= 0.0 && s <= 4294967295.0 && s == std::floor(s))) throw pipedem::input_error("--seed", s, "a whole number in [0, 2^32 - 1]");
-    return static_cast<unsigned>(s);
+  /// The option's value as a whole number in [lo, hi]; `range` says so in the error.
+  long long whole(double lo, double hi, const std::string& range) {
+    const double v = number();
+    if (!(v >= lo && v <= hi && v == std::floor(v))) throw pipedem::input_error(key_, v, range);
+    return static_cast<long long>(v);
   }
+  /// --seed S: a random seed (the packing's cloud), a whole number that fits 32 bits.
+  unsigned seed() { return static_cast<unsigned>(whole(0.0, 4294967295.0, "a whole number in [0, 2^32 - 1]")); }
   /// --threads N: the OpenMP thread count (ignored in a build without OpenMP).
   void threads() {
-    const double n = number();
-    if (!(n >= 1 && n == static_cast<int>(n))) throw pipedem::input_error(key_, n, "a whole number >= 1");
+    [[maybe_unused]] const auto n = whole(1.0, 1e6, "a whole number in [1, 1e6]");
 #if defined(_OPENMP)
     omp_set_num_threads(static_cast<int>(n));
 #endif
   }
+  /// --beam-every N: DEM steps per pipe step, 0 for the automatic choice.
+  int beam_every() { return static_cast<int>(whole(0.0, 1e5, "0 (automatic) or a whole number of DEM steps up to 1e5")); }
 
  private:
   std::vector<std::string> words_;

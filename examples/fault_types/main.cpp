@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
-      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--grain-d") o.grain_d_m = args.number();
       else if (key == "--seed") o.seed = args.seed();
       else if (key == "--threads") args.threads();
@@ -276,7 +276,6 @@ int main(int argc, char** argv) {
     check::in_range("--scale", o.scale, 0.05, 1.0, "[0.05, 1]");
     check::in_range("--grain-d", o.grain_d_m, 0.01, 0.08, "[0.01, 0.08] m");
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
-    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     if (o.batch && !o.checkpoints.resume.empty())
       throw input_error("--resume", o.checkpoints.resume, "one case (--fault, --burial), not --batch: a batch case resumes on its own");
     if (!o.batch) {

@@ -131,11 +131,11 @@ dem::Packing build_packing(const Options& o) {
 /// faces the slide (-y).
 double gauged(const beam::ProfilePoint& q, bool slide) { return slide ? q.springline_minus_y_strain : q.crown_strain; }
 
-struct CrownPeaks {
+struct GaugePeaks {
   double tension = 0, tension_x = 0, compression = 0, compression_x = 0;
 };
-CrownPeaks crown_peaks(const Pipe& pipe, bool slide) {
-  CrownPeaks c;
+GaugePeaks gauged_peaks(const Pipe& pipe, bool slide) {
+  GaugePeaks c;
   for (const auto& q : beam::pipe_profile(pipe)) {
     if (gauged(q, slide) > c.tension) c.tension = gauged(q, slide), c.tension_x = q.x_m;
     if (gauged(q, slide) < c.compression) c.compression = gauged(q, slide), c.compression_x = q.x_m;
@@ -143,7 +143,7 @@ CrownPeaks crown_peaks(const Pipe& pipe, bool slide) {
   return c;
 }
 /// The gauged strain nearest to x along the pipe.
-double crown_at(const Pipe& pipe, double x, bool slide) {
+double gauged_at(const Pipe& pipe, double x, bool slide) {
   double best = 1e300, e = 0;
   for (const auto& q : beam::pipe_profile(pipe))
     if (std::abs(q.x_m - x) < best) best = std::abs(q.x_m - x), e = gauged(q, slide);
@@ -195,9 +195,9 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
       bonded = true;
     }
-    const auto c = crown_peaks(s.pipe(), slide);
+    const auto c = gauged_peaks(s.pipe(), slide);
     const double up = s.ground_amount_m();
-    series.add({s.time_s(), up, c.tension, c.compression, crown_at(s.pipe(), 5 * gauge_spacing, slide), crown_at(s.pipe(), 7 * gauge_spacing, slide),
+    series.add({s.time_s(), up, c.tension, c.compression, gauged_at(s.pipe(), 5 * gauge_spacing, slide), gauged_at(s.pipe(), 7 * gauge_spacing, slide),
                 static_cast<double>(s.pipe_contacts().touching())});
     // the pipe at a quarter, half and all of the movement
     if (profile <= 3 && up >= fractions[profile - 1] * amount_m - 1e-9) {
@@ -223,7 +223,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   if (profile == 3) beam::write_pipe_profile(o.out + "/profile_100pct.csv", sim.pipe());
   beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
 
-  const auto c = crown_peaks(sim.pipe(), slide);
+  const auto c = gauged_peaks(sim.pipe(), slide);
   auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
   // the measured peaks (paper 003; REFERENCES.md): uplift at S8 and S6, settlement without positions
   const bool uplift = o.hazard == "uplift";
@@ -236,15 +236,15 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     std::printf("%-40s %12.2f\n", "  at x, m", c.tension_x);
     std::printf("%-40s %12.3f %10s\n", "peak -y springline compression, %", 100 * c.compression, "-");
     std::printf("%-40s %12.2f\n", "  at x, m", c.compression_x);
-    std::printf("%-40s %12.3f\n", "-y springline strain at x 0.75 m, %", 100 * crown_at(sim.pipe(), 0.75, slide));
+    std::printf("%-40s %12.3f\n", "-y springline strain at x 0.75 m, %", 100 * gauged_at(sim.pipe(), 0.75, slide));
     std::printf("(paper 003 gives no landslide strains in its text: compare with the ALA springs, soil_springs --paper 003)\n");
   } else {
     std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, paper_t, rel(100 * c.tension, paper_t));
     std::printf("%-40s %12.2f %10s\n", "  at x, m", c.tension_x, uplift ? "1.05" : "");
     std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, paper_c, rel(100 * c.compression, paper_c));
     std::printf("%-40s %12.2f %10s\n", "  at x, m", c.compression_x, uplift ? "0.75" : "");
-    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * crown_at(sim.pipe(), 0.75, slide), "");
-    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * crown_at(sim.pipe(), 1.05, slide), "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * gauged_at(sim.pipe(), 0.75, slide), "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * gauged_at(sim.pipe(), 1.05, slide), "");
     std::printf("(band at the reference resolution: %s within 30 %% of the measured)\n", uplift ? "peak tension" : "both peaks");
   }
   io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});
@@ -270,7 +270,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
                    " title 'paper 003, measured peaks at the full movement'\n");
   if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  RunResult result{0, c.tension, c.compression, crown_at(sim.pipe(), 0.75, slide), crown_at(sim.pipe(), 1.05, slide)};
+  RunResult result{0, c.tension, c.compression, gauged_at(sim.pipe(), 0.75, slide), gauged_at(sim.pipe(), 1.05, slide)};
   if (o.check && uplift) {
     // the direction: tension on the rising side near the fault, above the compression
     double t = 0;
@@ -342,7 +342,7 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
-      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
       else if (o.checkpoints.read(args)) continue;
       else
@@ -355,7 +355,6 @@ int main(int argc, char** argv) {
     check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
     check::non_negative("--bond-strength", o.bond_strength_pa);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
-    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     if (!(o.d_max_m >= o.d_min_m && o.d_min_m > 0.002)) throw input_error("--d-min, --d-max", o.d_min_m, "0.002 < d_min <= d_max");
     // the landslide's side walls carry the zone's grains across: the paper's full width by default,
     // so that the wall behind the pipe stops more than two grains short of it

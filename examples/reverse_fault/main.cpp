@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
       else if (key == "--grain-density") o.grain_density = args.number();
       else if (key == "--rolling") o.rolling = args.number();
       else if (key == "--step-fraction") o.step_fraction = args.number();
-      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
@@ -261,7 +261,6 @@ int main(int argc, char** argv) {
       throw input_error("--check-error", "with --resume", "a run from the start (the finer run compares every offset)");
     std::sort(o.offsets_m.begin(), o.offsets_m.end());
     check::in_range("--step-fraction", o.step_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
-    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::positive("--offsets", o.offsets_m.front());
     if (!(o.burial_m > 0.5 * pipe_do && o.burial_m < o.height_m - 0.5 * pipe_do - 2 * o.d_max_m))
       throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the pipe radius and two grains");

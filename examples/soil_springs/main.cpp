@@ -226,19 +226,13 @@ int main(int argc, char** argv) {
   Options o;
   try {
     examples::Arguments args(argc, argv);
-    // an element or increment count (its range is checked below)
-    auto count = [&] {
-      const double v = args.number();
-      if (!(v == std::floor(v) && std::abs(v) < 1e9)) throw input_error(args.key(), v, "a whole number");
-      return static_cast<int>(v);
-    };
     while (args.next()) {
       const std::string& k = args.key();
       if (k == "--paper") o.paper = args.value();
       else if (k == "--out") o.out = args.value();
-      else if (k == "--elements-002") o.elements_002 = count();
-      else if (k == "--elements-003") o.elements_003 = count();
-      else if (k == "--increments") o.increments = count();
+      else if (k == "--elements-002") o.elements_002 = static_cast<int>(args.whole(8, 1e5, "a whole number of elements in [8, 1e5]"));
+      else if (k == "--elements-003") o.elements_003 = static_cast<int>(args.whole(8, 1e5, "a whole number of elements in [8, 1e5]"));
+      else if (k == "--increments") o.increments = static_cast<int>(args.whole(1, 1e5, "a whole number in [1, 1e5]"));
       else if (k == "--porosity-002") o.porosity_002 = args.number();
       else if (k == "--small-displacement") o.small_displacement = true;
       else if (k == "--hyperbolic") o.hyperbolic = true;
@@ -249,9 +243,6 @@ int main(int argc, char** argv) {
     }
     if (o.paper != "002" && o.paper != "003" && o.paper != "all") throw input_error("--paper", o.paper, "002, 003 or all");
     check::in_range("--porosity-002", o.porosity_002, 0.0, 0.99, "[0, 0.99)");
-    check::in_range("--elements-002", o.elements_002, 8, 100000, "[8, 1e5] elements");
-    check::in_range("--elements-003", o.elements_003, 8, 100000, "[8, 1e5] elements");
-    check::in_range("--increments", o.increments, 1, 100000, "[1, 1e5]");
     std::filesystem::create_directories(o.out);
     if (o.paper != "003") paper002(o);
     if (o.paper != "002") paper003(o);

@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--seed") o.packing_seed = args.seed();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
-      else if (key == "--beam-every") o.beam_every = static_cast<int>(args.number());
+      else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (o.checkpoints.read(args)) continue;
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
@@ -382,7 +382,6 @@ int main(int argc, char** argv) {
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
     check::non_negative("--rolling-alpha", o.rolling_alpha);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
-    check::in_range("--beam-every", o.beam_every, 0, 100000, "0 (automatic) or a whole number of DEM steps up to 1e5");
     check::in_range("--grain-d", o.grain_d_m, 0.002, 0.05, "[0.002, 0.05] m");
     if (!(o.height_m > pipe_d + 4 * o.grain_d_m)) throw input_error("--height", o.height_m, "> D + 4 grain diameters (the pipe buried)");
     if (!(o.width_m > pipe_d + 2 * o.slip_m + 4 * o.grain_d_m)) throw input_error("--width", o.width_m, "> D + 2 slip + 4 grain diameters");
