@@ -107,7 +107,11 @@ dem::Packing build_packing(const Options& o) {
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               box_length, o.width_m, cloud_hi.z());
-  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
+  // the landslide's ground (52,000 grains, the paper's full width) stops at a kinetic energy ratio
+  // of 1e-4 instead of 1e-5, where its unbalanced force is below 0.03 already: 0.2 s of deposition
+  // less, to keep the default run within 5 minutes on 2 cores (measured: 300 s with 1e-5)
+  const double kinetic_ratio = o.hazard == "landslide" ? 1e-4 : 1e-5;
+  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = kinetic_ratio, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
                              [&] { soil.step(); }, examples::settle_progress(0.05));
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   auto& p = soil.particles;
@@ -363,11 +367,17 @@ int main(int argc, char** argv) {
     if (o.hazard == "landslide" && !(0.5 * o.width_m > 0.5 * pipe_d + o.uplift_m + 2 * o.d_max_m))
       throw input_error("--width", o.width_m, "> D + 2 (movement + 2 d_max) for the landslide: its moving side wall must stop short of the pipe");
     std::filesystem::create_directories(o.out);
+    char movement[96];
+    if (o.hazard == "uplift")
+      std::snprintf(movement, sizeof movement, "the right block (x > %.2f m) rises %.0f mm at %.2f m/s", fault_x, 1e3 * o.uplift_m, o.speed_mps);
+    else if (o.hazard == "landslide")
+      std::snprintf(movement, sizeof movement, "the central 500 mm slide %.0f mm across the pipe (+y) at %.2f m/s", 1e3 * o.uplift_m, o.speed_mps);
+    else
+      std::snprintf(movement, sizeof movement, "the central 500 mm settle by the paper's %s mm profile", o.hazard.substr(10).c_str());
     std::printf("geohazards (paper 003, %s): sandbox %.2f x %.2f m, %.2f m of grains %.0f-%.0f mm (Cundall-Strack E %.0f MPa, phi %.0f deg, "
-                "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); the right block (x > %.2f m) "
-                "rises %.0f mm at %.2f m/s (or the centre settles, or slides across)\n",
+                "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); %s\n",
                 o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
-                pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, fault_x, 1e3 * o.uplift_m, o.speed_mps);
+                pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, movement);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto r = run_hazard(o, packing, t0);
