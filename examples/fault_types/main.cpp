@@ -114,6 +114,10 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   Law surface{grain_e, grain_nu, std::atan(std::tan(coating_f * phi_deg * pi / 180.0)) * 180.0 / pi};  // mu = tan(f phi), eq. 5
   PipeSetup<Pipe, Law, none> setup{model, hdpe, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, surface};
   setup.beam_every = o.beam_every;
+  // at 0.9 m of burial the pipe's invert is 37.5 mm above the floor, less than a grain: no grain
+  // lies under it, and without a contact with the floor it sank through it (measured: 0.95 m at
+  // full scale). Its nodes rest on the floor as a grain of its radius would (K_N = 2 E r, paper 004 eq. 2).
+  setup.wall_stiffness_npm = 2.0 * grain_e * 0.5 * pipe_d;
   sim.set_pipe(setup);
   sim.prepare();
   const auto n = sim.soil.particles.size();

@@ -19,6 +19,8 @@
 #include <string>
 #include <type_traits>
 #include <typeinfo>
+#include <utility>
+#include <vector>
 
 #include "pipedem/beam/pipe.hpp"
 #include "pipedem/core/none.hpp"
@@ -47,6 +49,13 @@ struct PipeSetup {
   int beam_every = 0;          ///< DEM steps per pipe step; 0: chosen from the contact stiffness
   bool self_weight = true;     ///< add the pipe's weight rho A g as nodal loads
   double assumed_contacts_per_node = 0.0;  ///< for the time step and beam_every; 0: surface / grain area
+  /// Stiffness [N/m] of each node's contact with the soil's walls that run along the pipe (those
+  /// whose normal is within 60 deg of square to the node's element: the floor, the side walls, not
+  /// the end walls it passes through): frictionless and elastic, so that a pipe laid closer to the
+  /// floor than a grain's diameter rests on it instead of sinking through. 0: no pipe-wall contact.
+  /// Not in the energy account (0 in a soil that tracks energy). Undamped: the pipe's Rayleigh
+  /// damping must hold its ringing (tests/coupling/pipe_contacts.cpp, "a pipe on the floor wall").
+  double wall_stiffness_npm = 0.0;
 };
 
 /// \brief A coupled scene's energy account [J] (Simulator::energy(), a soil with dem::TrackEnergy).
@@ -333,6 +342,9 @@ class Simulator {
       if (!setup_) throw input_error("pipe", "not set", "set_pipe(...) before the first step (or none in the Pipe slot)");
       auto& s = *setup_;
       s.model.validate();
+      check::non_negative("pipe.wall_stiffness_npm", s.wall_stiffness_npm);
+      if (Soil::tracks_energy && s.wall_stiffness_npm > 0.0)
+        throw input_error("pipe.wall_stiffness_npm", s.wall_stiffness_npm, "0 in a soil that tracks energy (the pipe-wall springs are not in its account)");
       check_pipe_inside_particles(s.model);
       beam::Model held = hold_pipe_ends(s.model, ground_, s.ends);
       pipe_.emplace(held, s.material, s.solver);
@@ -343,6 +355,9 @@ class Simulator {
       state_.elements = s.model.elements;
       state_.end_tangent.assign(s.model.elements.size(), {Vec3::Zero(), Vec3::Zero()});
       state_.radius_m = 0.5 * s.model.section.outer_diameter_m;
+      node_end_.assign(static_cast<std::size_t>(s.model.nodes()), {0, 0});  // each node's first element end
+      for (std::size_t e = s.model.elements.size(); e-- > 0;)
+        for (std::size_t end = 2; end-- > 0;) node_end_[static_cast<std::size_t>(s.model.elements[e][end])] = {e, end};
       const auto n = static_cast<Eigen::Index>(s.model.nodes());
       state_.node_position_m = s.model.nodes_m;
       state_.node_velocity_mps = state_.node_spin_radps = Mat3X::Zero(3, n);
@@ -454,6 +469,23 @@ class Simulator {
       }
       if constexpr (Soil::tracks_energy) contacts_.add_forces(p, state_, soil.dt_s(), node_load_, &soil.external_force_parts());
       else contacts_.add_forces(p, state_, soil.dt_s(), node_load_);
+      if (setup_->wall_stiffness_npm > 0.0) add_wall_loads(setup_->wall_stiffness_npm);
+    }
+  }
+
+  /// Each node against the walls that run along its element: a frictionless spring k overlap
+  /// along the wall's normal, the pipe's outer radius the node's reach.
+  void add_wall_loads(double k) {
+    for (std::size_t node = 0; node < node_end_.size(); ++node) {
+      const auto [e, end] = node_end_[node];
+      const auto col = static_cast<Eigen::Index>(node);
+      const Vec3 t = state_.end_tangent[e][end].normalized();
+      const Vec3 x = state_.node_position_m.col(col);
+      for (const auto& w : soil.walls) {
+        if (std::abs(w.normal.dot(t)) > 0.5) continue;  // the pipe passes through this wall
+        const auto touch = w.touch(x, state_.radius_m);
+        if (touch.overlap_m > 0.0) node_load_.segment<3>(6 * col) += k * touch.overlap_m * touch.normal;
+      }
     }
   }
 
@@ -500,6 +532,7 @@ class Simulator {
   double pipe_limit_s_ = std::numeric_limits<double>::infinity();
   // pipe: empty when has_pipe is false
   std::optional<std::conditional_t<has_pipe, Setup, int>> setup_;
+  std::vector<std::pair<std::size_t, std::size_t>> node_end_;  ///< an element end at each node (its tangent)
   std::optional<std::conditional_t<has_pipe, PipeSlot, int>> pipe_;
   [[no_unique_address]] std::conditional_t<has_pipe, Contacts, none> contacts_{};
   [[no_unique_address]] std::conditional_t<has_pipe, coupling::PipeState, none> state_{};

@@ -271,3 +271,65 @@ TEST_CASE("the bent centreline: the bow of an element is the cubic its end slope
   CHECK(st.bow_m(0, st.node_position_m.col(0), st.node_position_m.col(1), 0.4).norm() == 0.0);
 }
 }  // namespace coupling_test
+
+namespace coupling_test {
+/// A free pipe of 20 elements laid on a floor wall (z = 0) between two end walls it passes
+/// through, torsion and the horizontal rigid motions held; `k` per node against the walls. The
+/// stiffness-proportional damping (beta 2e-4 s, as the examples' pipes) is needed: without it the
+/// wall springs, seen a step late, ring (measured: the floor's force 0-61 N about the 13.9 N weight).
+template <class Sim>
+void lay_on_floor(Sim& sim, double k, double l) {
+  const double r = 0.025;
+  auto m = beam::Model::straight(Vec3(0, 0, r), Vec3(l, 0, r), 20, tube, hdpe);
+  m.prescribed.push_back({0, 0, 0.0});
+  m.prescribed.push_back({0, 1, 0.0});
+  m.prescribed.push_back({0, 3, 0.0});
+  m.prescribed.push_back({20, 1, 0.0});
+  PipeSetup<NewmarkPipe, Law, none> setup{m, hdpe, beam::Newmark{0.5, 0.25, 150.0, 2e-4}, {PipeEnd::free, PipeEnd::free}, law(0.5)};
+  setup.wall_stiffness_npm = k;
+  sim.set_pipe(setup);
+}
+
+DampedSoil floor_soil(double l) {
+  DampedSoil soil;
+  soil.law = law(0.5);
+  soil.wall_law = law(0.5);
+  soil.integrator.coefficient = 0.5;
+  soil.time_step.time_step_s = 1e-4;
+  soil.particles.add(Vec3(0.5 * l, 0.5, 0.02), 0.02, 2500.0);  // one grain on the floor, away from the pipe
+  soil.walls = {walls::Wall::plane(Vec3::Zero(), Vec3::UnitZ()), walls::Wall::plane(Vec3::Zero(), Vec3::UnitX()),
+                walls::Wall::plane(Vec3(l, 0, 0), -Vec3::UnitX())};
+  return soil;
+}
+
+TEST_CASE("a pipe on the floor wall: the floor carries its weight, it sinks by the node's weight over k, the end walls do not push") {
+  const double l = 2.0, k = 1e5;
+  Simulator<DampedSoil, NewmarkPipe, none> sim(floor_soil(l));
+  lay_on_floor(sim, k, l);
+  sim.run_until(1.0);
+  const double weight = hdpe.density_kgm3 * tube.area_m2() * l * 9.81, node_weight = weight / 20.0;
+  const auto& load = sim.pipe_loads();
+  double up = 0, along = 0;
+  for (Eigen::Index n = 0; n <= 20; ++n) up += load[6 * n + 2], along += std::abs(load[6 * n]);
+  CAPTURE(up);
+  CHECK(up == doctest::Approx(weight).epsilon(1e-3));
+  CHECK(along == 0.0);  // the end walls run across the pipe: no contact with them
+  // mid-span, 6 / lambda from the ends (lambda of the springs k per node spacing): w = q / k
+  const double sunk = -sim.pipe().displacements()[beam::Model::dof(10, 2)];
+  CAPTURE(sunk);
+  CHECK(sunk == doctest::Approx(node_weight / k).epsilon(0.01));
+}
+
+TEST_CASE("a pipe on the floor wall without wall stiffness sinks through it; a negative stiffness is refused") {
+  const double l = 2.0;
+  {
+    Simulator<DampedSoil, NewmarkPipe, none> sim(floor_soil(l));
+    lay_on_floor(sim, 0.0, l);
+    sim.run_until(0.3);
+    CHECK(sim.pipe().displacements()[beam::Model::dof(10, 2)] < -0.01);  // falling at g / alpha, held back by the mass damping only
+  }
+  Simulator<DampedSoil, NewmarkPipe, none> sim(floor_soil(l));
+  lay_on_floor(sim, -1.0, l);
+  CHECK_THROWS_WITH_AS(sim.prepare(), doctest::Contains("pipe.wall_stiffness_npm"), input_error);
+}
+}  // namespace coupling_test
