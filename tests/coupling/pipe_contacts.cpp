@@ -276,7 +276,7 @@ namespace coupling_test {
 /// A free pipe of 20 elements laid on a floor wall (z = 0) between two end walls it passes
 /// through, torsion and the horizontal rigid motions held; `k` per node against the walls. The
 /// stiffness-proportional damping (beta 2e-4 s, as the examples' pipes) is needed: without it the
-/// wall springs, seen a step late, ring (measured: the floor's force 0-61 N about the 13.9 N weight).
+/// wall springs, seen a step late, ring (measured at k 1e4 N/m: the floor's force 0-61 N about the 13.9 N weight).
 template <class Sim>
 void lay_on_floor(Sim& sim, double k, double l) {
   const double r = 0.025;
