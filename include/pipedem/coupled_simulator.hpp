@@ -532,7 +532,8 @@ class Simulator {
   double pipe_limit_s_ = std::numeric_limits<double>::infinity();
   // pipe: empty when has_pipe is false
   std::optional<std::conditional_t<has_pipe, Setup, int>> setup_;
-  std::vector<std::pair<std::size_t, std::size_t>> node_end_;  ///< an element end at each node (its tangent)
+  /// an element end at each node (its tangent)
+  [[no_unique_address]] std::conditional_t<has_pipe, std::vector<std::pair<std::size_t, std::size_t>>, none> node_end_{};
   std::optional<std::conditional_t<has_pipe, PipeSlot, int>> pipe_;
   [[no_unique_address]] std::conditional_t<has_pipe, Contacts, none> contacts_{};
   [[no_unique_address]] std::conditional_t<has_pipe, coupling::PipeState, none> state_{};

@@ -326,10 +326,21 @@ TEST_CASE("a pipe on the floor wall without wall stiffness sinks through it; a n
     Simulator<DampedSoil, NewmarkPipe, none> sim(floor_soil(l));
     lay_on_floor(sim, 0.0, l);
     sim.run_until(0.3);
-    CHECK(sim.pipe().displacements()[beam::Model::dof(10, 2)] < -0.01);  // falling at g / alpha, held back by the mass damping only
+    // a rigid fall against the mass-proportional damping alpha: z = (g / alpha)(t - (1 - e^(-alpha t)) / alpha)
+    const double alpha = 150.0, t = sim.time_s(), fallen = 9.81 / alpha * (t - (1.0 - std::exp(-alpha * t)) / alpha);
+    CHECK(-sim.pipe().displacements()[beam::Model::dof(10, 2)] == doctest::Approx(fallen).epsilon(0.01));
   }
   Simulator<DampedSoil, NewmarkPipe, none> sim(floor_soil(l));
   lay_on_floor(sim, -1.0, l);
   CHECK_THROWS_WITH_AS(sim.prepare(), doctest::Contains("pipe.wall_stiffness_npm"), input_error);
+  // a soil that tracks energy refuses the pipe-wall springs (they are not in its account)
+  using EnergySoil = dem::Soil<Law, none, integrate::VelocityVerlet, search::VerletCells, none, none, dem::TrackEnergy>;
+  EnergySoil tracked;
+  tracked.law = law(0.5);
+  tracked.time_step.time_step_s = 1e-4;
+  tracked.particles.add(Vec3(0.5 * l, 0.5, 0.02), 0.02, 2500.0);
+  Simulator<EnergySoil, NewmarkPipe, none> energy_sim(tracked);
+  lay_on_floor(energy_sim, 1e5, l);
+  CHECK_THROWS_WITH_AS(energy_sim.prepare(), doctest::Contains("tracks energy"), input_error);
 }
 }  // namespace coupling_test
