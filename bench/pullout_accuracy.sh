@@ -9,7 +9,7 @@
 # each can share an out dir and run side by side. Writes <out>/step.csv, <out>/grain_size.csv, the
 # runs' key lines (<out>/runs_step.txt, <out>/runs_size.txt) and a PNG of each (difference from the
 # reference against wall time per run); docs/accuracy.md shows them. Not part of CI (about 35
-# minutes on one core, both phases).
+# minutes on one core, both phases, at the old 1.4 m default; about 80 at the 2.5 m one).
 #   SEEDS="4 1 2" bash bench/pullout_accuracy.sh [build dir, default build/release] [out dir, default out/pullout_accuracy]
 set -euo pipefail
 cd "$(dirname "$0")/.."

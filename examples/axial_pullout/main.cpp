@@ -1,16 +1,17 @@
 // Paper 004's scene, scaled: a steel pipe (D 0.457 m) pulled along its axis at 50 mm/s through dense
 // sand (Cundall-Strack with Yade's rolling resistance, table 3), the soil built by radius expansion
-// to porosity 0.41 around the pipe and settled under gravity (or deposited under gravity). A slice
-// of the chamber, periodic along the pipe, stands for the pipe's length: the pipe runs through both
-// periodic faces, so no grain meets its ends; the slice's floor and side walls hold the soil back
-// during the pull (--wall-friction), as the chamber's front wall did.
+// to porosity 0.41 around the pipe and settled under gravity (or deposited under gravity), the pipe
+// then let down with its bedding (--held-pipe keeps it still). A slice of the chamber's cross-section
+// (2.5 m wide, 0.7 m of bedding, 1.15 m of cover), periodic along the pipe, stands for the pipe's
+// length: the pipe runs through both periodic faces, so no grain meets its ends; the slice's floor
+// and side walls hold the soil back during the pull (--wall-friction), as the chamber's front wall did.
 //
-//   axial_pullout [--length 0.3] [--width 1.4] [--bedding 0.45] [--cover 1.15] [--pull 0.06]
+//   axial_pullout [--length 0.3] [--width 2.5] [--bedding 0.7] [--cover 1.15] [--pull 0.06]
 //                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--wall-friction 35]
 //                 [--porosity 0.41]
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--seed 4] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
-//                 [--threads N] [--check] [--check-error] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
+//                 [--threads N] [--check] [--check-error] [--held-pipe] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
 // SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
@@ -21,9 +22,8 @@
 // step and prints the key numbers' relative differences (this run's error estimate for its
 // resolution).
 //
-// --full is the paper's chamber cross-section, 2.5 m wide, 0.7 m of bedding below the springline and
-// 1.15 m of cover, a 1 m periodic slice, grains 2.3-3.6 cm (Fraser River sand scaled by 90-140,
-// paper 004), pulled to 200 mm. Key numbers: peak F'_A = F_A / (gamma H pi D L) and the displacement
+// --full: a 1 m periodic slice of the same cross-section, grains 2.3-3.6 cm (Fraser River sand
+// scaled by 90-140, paper 004), pulled to 200 mm. Key numbers: peak F'_A = F_A / (gamma H pi D L) and the displacement
 // at the peak, post-peak F'_A, the ASCE (1984) value, the back-calculated K, and the radial pressure
 // on the pipe before and at the peak. --check exits non-zero unless the peak F'_A exceeds the ASCE
 // value by at least 10 % (the paper's finding: K0 underestimates the normal stress in dense sand).
@@ -58,13 +58,14 @@ constexpr double pipe_d = 0.457, pipe_t = 0.0127, pull_speed = 0.05;
 constexpr double asce_phi = 44.0, asce_delta = 36.0;
 
 struct Options {
-  double length_m = 0.3, width_m = 1.4, bedding_m = 0.45, cover_m = 1.15, pull_m = 0.06;
+  double length_m = 0.3, width_m = 2.5, bedding_m = 0.7, cover_m = 1.15, pull_m = 0.06;
   double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41, wall_friction_deg = phi_micro;
   double dt_fraction = 0.2;  ///< the step as a fraction of the estimated stable limit
   int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
   unsigned packing_seed = 4; ///< the random cloud's seed (an ensemble of packings: bench/pullout_accuracy.sh)
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
   bool check = false, check_error = false;
+  bool held_pipe = false;  ///< the pipe held still while the soil settles (not let down with its bedding)
   examples::CheckpointOptions checkpoints;
 };
 
@@ -91,15 +92,23 @@ const beam::LinearElastic steel{2.0e11, 0.3, 7850.0};
 
 /// The pipe runs 0.2 m past both periodic faces, held at its ends; its surface law is the grains'
 /// with the facets' friction (paper 004: 30 deg matched the test) and K_N = 2 E r_grain (a wall).
+/// With `sinks`, its ends are free to move vertically (held in x and y, kept level): the pipe
+/// settles with its bedding under its own weight and the soil's.
 template <class S>
-void add_pipe(S& sim, const Options& o, double friction_deg) {
+void add_pipe(S& sim, const Options& o, double friction_deg, bool sinks = false) {
   auto model = beam::Model::straight(Vec3(-0.2, 0, o.bedding_m), Vec3(o.length_m + 0.2, 0, o.bedding_m), 4, pipe_section, steel);
+  PipeEnds ends{PipeEnd::fixed, PipeEnd::fixed};
+  if (sinks) {
+    ends = {PipeEnd::free, PipeEnd::free};
+    for (const index_t node : {index_t{0}, static_cast<index_t>(model.nodes() - 1)})
+      for (const int dof : {0, 1, 3, 4, 5}) model.prescribed.push_back({node, dof, 0.0});
+  }
   const Law surface{grain_e, stiffness_ratio, friction_deg};
   // stiffness-proportional Rayleigh damping (beta 2e-4 s, as examples/fault_types): without it the
   // staggered coupling pumps energy into the undamped pipe and the soil around it never comes to
   // rest (measured: unbalanced force growing from 2 to 46 times the weight in 0.25 s); a rigid pull
   // is not damped by it
-  sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}, o.beam_every, false});
+  sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, ends, surface, {}, o.beam_every, sinks});
 }
 
 /// The packing around the pipe held still, saved to out/packing.txt. "expansion" (paper 004): a
@@ -171,21 +180,45 @@ dem::Packing build_packing(const Options& o) {
   // the unbalanced force is over the weight: deep in a packing the contact forces are tens of weights
   const auto r = dem::settle(sim.soil, {.max_time_s = expansion ? 1.0 : 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
                              [&] { sim.step(); }, progress);
-  const double coordination = dem::coordination_number(sim.soil);
-  auto& p = sim.soil.particles;
-  if (!expansion) p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
+  auto& p0 = sim.soil.particles;
+  if (!expansion) p0.erase_if([&](index_t i) { return p0.position_m(2, i) > hi.z(); });
+  // Paper 004: "the pipe and the surrounding particles were allowed to freely move under gravity".
+  // Held still, the pipe loses its bedding as the soil below it settles (measured: no pressure
+  // from 202.5 to 315 deg, the whole lower half, at rest and at the peak); so it is let down with
+  // it, then held where it came to rest, and the scene is moved up by what it sank: the pipe's axis
+  // is again at z = bedding, the floor at z = what it sank.
+  Soil free = make_soil(o, 0.0);
+  free.integrator.coefficient = 0.7;
+  free.particles = p0;
+  free.particles.velocity_mps.setZero();
+  free.particles.spin_radps.setZero();
+  Simulator<Soil, Pipe, ground::Still> sinking(free);
+  sinking.set_ground({}, lo, hi, 0b011100);
+  add_pipe(sinking, o, phi_micro, !o.held_pipe);
+  sinking.prepare();
+  const auto s = dem::settle(sinking.soil, {.max_time_s = 1.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
+                             [&] { sinking.step(); }, progress);
+  const Eigen::VectorXd& u = sinking.pipe().displacements();
+  double sank = 0;
+  for (Eigen::Index k = 0; k < u.size() / 6; ++k) sank -= u[6 * k + 2] / static_cast<double>(u.size() / 6);
+  const double coordination = dem::coordination_number(sinking.soil);
+  auto& p = sinking.soil.particles;
+  p.position_m.row(2).array() += sank;
+  const Vec3 shift(0, 0, sank), lo_moved = lo + shift, hi_moved = hi + shift;
   double v = 0;
   for (std::size_t i = 0; i < p.size(); ++i) v += 4.0 / 3.0 * pi * std::pow(p.radius_m[static_cast<Eigen::Index>(i)], 3);
   const double top = dem::surface_height_m(p, lo.x(), hi.x(), lo.y(), hi.y(), 0.95);
-  std::printf("\n  settled in %.2f s%s: %zu grains of %.1f-%.1f mm, surface at z = %.3f m, porosity %.3f of the soil below it "
-              "(paper 004: 0.41), coordination %.2f (paper: 5.5 in its element tests), %.0f s\n",
-              r.time_s, r.converged ? "" : " (not fully at rest)", p.size(), 2e3 * p.min_radius(), 2e3 * p.max_radius(), top,
-              1.0 - v / (o.length_m * o.width_m * top - pipe_volume), coordination,
+  std::printf("\n  settled in %.2f s%s, then %.2f s%s with the pipe let down (it sank %.1f mm): %zu grains of %.1f-%.1f mm, "
+              "surface %.3f m above the floor, porosity %.3f of the soil below it (paper 004: 0.41), coordination %.2f "
+              "(paper: 5.5 in its element tests), %.0f s\n",
+              r.time_s, r.converged ? "" : " (not fully at rest)", s.time_s, s.converged ? "" : " (not fully at rest)", 1e3 * sank, p.size(),
+              2e3 * p.min_radius(), 2e3 * p.max_radius(), top - lo_moved.z(),
+              1.0 - v / (o.length_m * o.width_m * (top - lo_moved.z()) - pipe_volume), coordination,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   p.velocity_mps.setZero();
   p.spin_radps.setZero();
-  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
-  return {p, lo, hi};
+  dem::save_packing(o.out + "/packing.txt", p, lo_moved, hi_moved);
+  return {p, lo_moved, hi_moved};
 }
 
 /// Mean normal pressure on the pipe in 16 sectors around it [Pa]; sector 0 at the +y springline,
@@ -225,7 +258,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   const double top = dem::surface_height_m(p, 0, o.length_m, -0.5 * o.width_m, 0.5 * o.width_m, 0.95);
   double mass = 0;
   for (std::size_t i = 0; i < p.size(); ++i) mass += p.mass_kg[static_cast<Eigen::Index>(i)];
-  const double gamma = mass * 9.81 / (o.length_m * o.width_m * top - pi / 4 * pipe_d * pipe_d * o.length_m);
+  const double gamma = mass * 9.81 / (o.length_m * o.width_m * (top - packing.lo_m.z()) - pi / 4 * pipe_d * pipe_d * o.length_m);
   const double depth = top - o.bedding_m, norm = gamma * depth * pi * pipe_d * o.length_m;
   const double k0 = 1.0 - std::sin(asce_phi * pi / 180.0);
   const double asce = (1.0 + k0) / 2.0 * std::tan(asce_delta * pi / 180.0);  // eq. 1 over gamma H pi D L
@@ -305,10 +338,11 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   const std::string plot =
       "set terminal pngcairo size 1200,550\nset output 'axial_pullout.png'\nset datafile separator ','\nset multiplot layout 1,2\n"
       "set title 'paper 004 fig. 11: normalized axial force'\nset xlabel 'pipe displacement [mm]'\nset ylabel \"F'_A\"\nset grid\n"
+      "set offsets 0, 0, graph 0.1, 0\n"  // the paper's peak line inside the frame
       "plot 'pullout.csv' using ($2*1000):4 with lines lw 2 title 'pipedem', " + std::to_string(asce) +
       " with lines dt 2 title 'ASCE 1984', 1.0 with lines dt 3 title 'paper DEM peak'\n"
       "set title 'paper 004 fig. 13: radial pressure on the pipe'\nset xlabel 'angle from the +y springline [deg] (90 crown, 270 invert)'\n"
-      "set ylabel 'pressure [Pa]'\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
+      "set ylabel 'pressure [Pa]'\nset offsets 0, 0, 0, 0\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
       "unset multiplot\n";
   if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -347,13 +381,14 @@ int main(int argc, char** argv) {
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
+      else if (key == "--held-pipe") o.held_pipe = true;
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
                                          "--porosity, --wall-friction, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
-                                         "--check, --check-error, --full, --checkpoint-every, --resume");
+                                         "--check, --check-error, --held-pipe, --full, --checkpoint-every, --resume");
     }
     check::positive("--pull", o.pull_m);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
