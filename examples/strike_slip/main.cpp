@@ -7,7 +7,10 @@
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE] [--seed 7]
 //               [--dt-fraction 0.2] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
-//               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--full]
+//               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--small-displacement] [--full]
+//
+// --small-displacement takes paper 001's linear pipe (F = K u + C u' + M u'', its eq. 3) instead of
+// the corotational beam: no stretching from the S the slip bends the held pipe into.
 //
 // --check-error runs the scene again on the same packing at half the step with the pipe stepped
 // every DEM step (the reference of bench/coupled_accuracy.sh) and prints the key numbers' relative
@@ -52,7 +55,9 @@ using Law = contact::LinearSpringDashpot;
 using Rolling = contact::IwashitaOdaRolling;
 using Soil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>>;
 using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
-using Sim = Simulator<Soil, Pipe, ground::StrikeSlip>;
+// --small-displacement: paper 001's own pipe, a linear system F = K u + C u' + M u'' (its eq. 3),
+// which carries no stretching from the S the slip bends it into
+using SmallPipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::SmallDisplacement, beam::Newmark>;
 // --energy: the same soil with its energy account (dem::TrackEnergy; about 1.8x the DEM's cost)
 using TrackedSoil = dem::Soil<Law, Rolling, integrate::VelocityVerlet, search::VerletCells, none, walls::Periodic<1>, dem::TrackEnergy>;
 // deposition only: the same springs without dashpots, local damping instead (the state at rest
@@ -67,6 +72,7 @@ struct Options {
   std::string packing, out = "out/strike_slip";
   examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false, energy = false;
+  bool small_displacement = false;  ///< the paper's linear pipe instead of the corotational one
 };
 
 // paper 001, table 1
@@ -145,7 +151,8 @@ dem::Packing build_packing(const Options& o) {
 struct StrainPeaks {
   double tension = 0, tension_x = 0, compression = 0, compression_x = 0;
 };
-StrainPeaks strain_peaks(const Pipe& pipe, double fault_x_m, double half_span_m) {
+template <class PipeT>
+StrainPeaks strain_peaks(const PipeT& pipe, double fault_x_m, double half_span_m) {
   StrainPeaks s;
   for (const auto& q : beam::pipe_profile(pipe)) {
     if (std::abs(q.x_m - fault_x_m) > half_span_m) continue;
@@ -174,9 +181,9 @@ struct RunResult {
 };
 
 /// The coupled run on a packing: set-up, the slip with its observers and outputs, the key numbers.
-template <class SoilT>
+template <class SoilT, class PipeT>
 RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::steady_clock::time_point t0) {
-  using Sim = Simulator<SoilT, Pipe, ground::StrikeSlip>;
+  using Sim = Simulator<SoilT, PipeT, ground::StrikeSlip>;
   SoilT soil = make_soil<SoilT>(o);
   soil.particles = packing.particles;
   soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
@@ -373,10 +380,11 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--energy") o.energy = true;
+      else if (key == "--small-displacement") o.small_displacement = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --seed, "
-                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --full");
+                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --small-displacement, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
@@ -387,13 +395,17 @@ int main(int argc, char** argv) {
     if (!(o.width_m > pipe_d + 2 * o.slip_m + 4 * o.grain_d_m)) throw input_error("--width", o.width_m, "> D + 2 slip + 4 grain diameters");
     std::filesystem::create_directories(o.out);
     std::printf("strike_slip (paper 001): box %.2f x %.2f m (periodic along y), ground %.3f m of %.0f mm grains of %.0f kg/m^3, kn 100 N/m, "
-                "kt 30 N/m, cn 0.30, ct 0.17 N s/m, mu 0.5, k_r 30 N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d elements "
+                "kt 30 N/m, cn 0.30, ct 0.17 N s/m, mu 0.5, k_r 30 N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d %s elements "
                 "at z = %.3f m; slip %.0f mm at %.0f mm/s\n",
                 o.length_m, o.width_m, o.height_m, 1e3 * o.grain_d_m, grain_density, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
-                elements, pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
+                elements, o.small_displacement ? "small-displacement" : "corotational", pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
-    const auto result = o.energy ? run_scene<TrackedSoil>(o, packing, t0) : run_scene<Soil>(o, packing, t0);
+    auto run = [&](const Options& opt, std::chrono::steady_clock::time_point start) {
+      if (opt.small_displacement) return opt.energy ? run_scene<TrackedSoil, SmallPipe>(opt, packing, start) : run_scene<Soil, SmallPipe>(opt, packing, start);
+      return opt.energy ? run_scene<TrackedSoil, Pipe>(opt, packing, start) : run_scene<Soil, Pipe>(opt, packing, start);
+    };
+    const auto result = run(o, t0);
     if (result.exit_code != 0) return result.exit_code;
     if (o.check_error) {
       // the finest settings of bench/coupled_accuracy.sh: half the step, the pipe every step
@@ -401,11 +413,12 @@ int main(int argc, char** argv) {
       fine.dt_fraction = 0.5 * o.dt_fraction;
       fine.beam_every = 1;
       fine.checkpoints = {};
+      fine.energy = false;
       fine.out = o.out + "/check_error";
       std::filesystem::create_directories(fine.out);
       std::printf("\n--check-error: the same scene and packing at %.3g of the stable limit with the pipe every step (into %s)\n",
                   fine.dt_fraction, fine.out.c_str());
-      const auto ref = run_scene<Soil>(fine, packing, std::chrono::steady_clock::now());
+      const auto ref = run(fine, std::chrono::steady_clock::now());
       if (ref.exit_code != 0) return ref.exit_code;
       char what[96];
       std::snprintf(what, sizeof what, "%.3g of the stable limit, the pipe every step", fine.dt_fraction);
