@@ -94,6 +94,21 @@ TEST_CASE("container parts: the floor is cut at the fault's trace and each piece
       CHECK(risen.touch(Vec3(7.47, 0.5, 0.021), 0.02).overlap_m > 0.0);
     }
   CHECK(face);
+  // a normal fault's hanging wall drops 0.3 sin 45 below the floor and moves 0.3 cos 45 past the
+  // +x end: a grain at that corner, against a side wall, still touches it (the box alone ends at
+  // z = 0 and x = 14)
+  DipSlip normal = reverse;
+  normal.sense = Sense::normal;
+  const double drop = 0.3 * std::sqrt(0.5);
+  int sides = 0;
+  for (const auto& p : normal.container(Vec3(0, 0, 0), Vec3(14, 1, 1)))
+    if (p.name.rfind("side wall", 0) == 0) {
+      ++sides;
+      const double y = p.wall.point_m.y() + 0.01 * p.wall.normal.y();  // 1 cm in front of the wall
+      CHECK(p.wall.touch(Vec3(14 + drop - 0.021, y, -drop + 0.021), 0.02).overlap_m > 0.0);
+      CHECK(p.wall.touch(Vec3(14 + drop + 0.021, y, 0.5), 0.02).overlap_m < 0.0);  // beyond the travel: none
+    }
+  CHECK(sides == 2);
   // the floor's cut is at the trace at z = 0: x = 7 + 0.5 / tan 45 = 7.5
   double foot_extent = 0;
   for (const auto& p : parts)

@@ -55,12 +55,21 @@ struct DipSlip {
   /// walls whole and still, as a sandbox's glass walls (pieces cut along the inclined plane would
   /// open gaps as the block moves, and the grains leave through them). Floor pieces and the face
   /// hold only what is in front of them (`reach_behind_m = 0`): the rising hanging-wall floor
-  /// passes over grains of the foot wall that are beside the plane, not on it.
+  /// passes over grains of the foot wall that are beside the plane, not on it. The side walls
+  /// reach as far past the box as the blocks travel: a normal fault's hanging wall drops below the
+  /// floor and moves out past its end (measured at scale 0.2 before: 889 grains below the floor, 37
+  /// of them bulging out beside the side walls' lower edge).
   std::vector<ContainerPart> container(const Vec3& lo, const Vec3& hi, unsigned mask = 0b011111) const {
     validate();
     const auto s = shares(moving);
     const Vec3 v = offset.velocity_mps * slip_direction();
     auto parts = StrikeSlip::cut_box(lo, hi, mask, trace_x_m(lo.z()), 0.0, s.minus_x * v, s.plus_x * v, false);
+    const Vec3 travel = (offset.total_m * slip_direction()).cwiseAbs();
+    for (auto& p : parts)
+      if (p.name.rfind("side wall", 0) == 0) {
+        p.wall.half_u_m += travel.dot(p.wall.u_axis.cwiseAbs());
+        p.wall.half_v_m += travel.dot(p.wall.v_axis.cwiseAbs());
+      }
     // a rising hanging-wall floor passes over the foot wall's grains beside the fault: the floor
     // pieces hold only what is above them
     for (auto& p : parts)
