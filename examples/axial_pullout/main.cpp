@@ -208,10 +208,11 @@ dem::Packing build_packing(const Options& o) {
   double v = 0;
   for (std::size_t i = 0; i < p.size(); ++i) v += 4.0 / 3.0 * pi * std::pow(p.radius_m[static_cast<Eigen::Index>(i)], 3);
   const double top = dem::surface_height_m(p, lo.x(), hi.x(), lo.y(), hi.y(), 0.95);
-  std::printf("\n  settled in %.2f s%s, then %.2f s%s with the pipe let down (it sank %.1f mm): %zu grains of %.1f-%.1f mm, "
+  std::printf("\n  settled in %.2f s%s, then %.2f s%s with the pipe %s (it sank %.1f mm): %zu grains of %.1f-%.1f mm, "
               "surface %.3f m above the floor, porosity %.3f of the soil below it (paper 004: 0.41), coordination %.2f "
               "(paper: 5.5 in its element tests), %.0f s\n",
-              r.time_s, r.converged ? "" : " (not fully at rest)", s.time_s, s.converged ? "" : " (not fully at rest)", 1e3 * sank, p.size(),
+              r.time_s, r.converged ? "" : " (not fully at rest)", s.time_s, s.converged ? "" : " (not fully at rest)",
+              o.held_pipe ? "held (--held-pipe)" : "let down", 1e3 * sank, p.size(),
               2e3 * p.min_radius(), 2e3 * p.max_radius(), top - lo_moved.z(),
               1.0 - v / (o.length_m * o.width_m * (top - lo_moved.z()) - pipe_volume), coordination,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

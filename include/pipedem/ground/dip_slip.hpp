@@ -65,15 +65,16 @@ struct DipSlip {
     const Vec3 v = offset.velocity_mps * slip_direction();
     auto parts = StrikeSlip::cut_box(lo, hi, mask, trace_x_m(lo.z()), 0.0, s.minus_x * v, s.plus_x * v, false);
     const Vec3 travel = (offset.total_m * slip_direction()).cwiseAbs();
-    for (auto& p : parts)
+    for (auto& p : parts) {
+      // a rising hanging-wall floor passes over the foot wall's grains beside the fault: the floor
+      // pieces hold only what is above them
+      if (p.name.rfind("floor", 0) == 0) p.wall.reach_behind_m = 0.0;
+      // the still side walls reach as far as the blocks travel
       if (p.name.rfind("side wall", 0) == 0) {
         p.wall.half_u_m += travel.dot(p.wall.u_axis.cwiseAbs());
         p.wall.half_v_m += travel.dot(p.wall.v_axis.cwiseAbs());
       }
-    // a rising hanging-wall floor passes over the foot wall's grains beside the fault: the floor
-    // pieces hold only what is above them
-    for (auto& p : parts)
-      if (p.name.rfind("floor", 0) == 0) p.wall.reach_behind_m = 0.0;
+    }
     // the step the fault opens at the floor: the face of the block that rises (or of the foot wall
     // the hanging wall drops from), in the fault plane below the floor's trace, as deep as the offset
     const double d = dip_deg * pi / 180.0;
