@@ -39,19 +39,27 @@ struct Options {
 using Corot = Pipe<EulerBernoulli, LinearElastic, Corotational, Static>;
 using Small = Pipe<EulerBernoulli, LinearElastic, SmallDisplacement, Static>;
 
-/// Runs one case and returns the final profile (and writes it).
+/// The final profile of one case and the pipe's largest rise above its ground.
+struct CaseResult {
+  std::vector<ProfilePoint> profile;
+  double relative_uplift_m = 0.0;  ///< max over the nodes of (pipe - ground) upwards, at the end
+};
+
+/// Runs one case and returns its result (and writes the profile).
 template <class P, class SpringsT, class Ground>
-std::vector<ProfilePoint> run_case(const SpringsT& springs, const Model& m, const LinearElastic& mat, const Ground& g,
-                                   PipeEnds ends, int increments, const std::filesystem::path& csv) {
+CaseResult run_case(const SpringsT& springs, const Model& m, const LinearElastic& mat, const Ground& g, PipeEnds ends,
+                    int increments, const std::filesystem::path& csv) {
   Simulator<SpringsT, P, Ground> sim(springs, m, mat, g, ends);
   sim.run(g.duration_s() / increments);
   write_pipe_profile(csv, sim.pipe());
-  return pipe_profile(sim.pipe());
+  CaseResult r{pipe_profile(sim.pipe())};
+  for (const auto& n : sim.springs().states()) r.relative_uplift_m = std::max(r.relative_uplift_m, n.relative_m[2]);
+  return r;
 }
 
 template <class Ground>
-std::vector<ProfilePoint> run_either(const Options& o, const soil::Springs& springs, const Model& m, const LinearElastic& mat,
-                                     const Ground& g, PipeEnds ends, const std::filesystem::path& csv) {
+CaseResult run_either(const Options& o, const soil::Springs& springs, const Model& m, const LinearElastic& mat,
+                      const Ground& g, PipeEnds ends, const std::filesystem::path& csv) {
   if (o.hyperbolic) {
     const soil::HyperbolicSprings h{springs.per_length};
     return o.small_displacement ? run_case<Small>(h, m, mat, g, ends, o.increments, csv)
@@ -83,11 +91,12 @@ void paper002(const Options& o) {
               o.hyperbolic ? "hyperbolic (Kondner)" : "elastic-perfectly plastic");
   io::CsvTable summary(o.out + "/paper002_summary.csv",
                        {"case", "burial_m", "fault", "max_moment_nm", "x_max_moment_m", "min_moment_nm", "x_min_moment_m",
-                        "max_axial_force_n", "min_axial_force_n", "max_uplift_m"});
-  std::printf("%-5s %-9s %5s %11s %7s %11s %7s %11s %11s %9s\n", "case", "fault", "H m", "M+ N m", "at m", "M- N m", "at m", "N max N",
-              "N min N", "uz max m");
+                        "max_axial_force_n", "min_axial_force_n", "max_uplift_m", "max_rise_above_ground_m", "cover_m"});
+  std::printf("%-5s %-9s %5s %11s %7s %11s %7s %11s %11s %9s %9s %8s\n", "case", "fault", "H m", "M+ N m", "at m", "M- N m", "at m",
+              "N max N", "N min N", "uz max m", "rise m", "cover m");
   struct Row {
     double m_plus, x_plus, m_minus, x_minus, n_max, n_min;
+    bool out_of_ground;  ///< the pipe's crown rose above the ground surface somewhere
   };
   std::vector<Row> rows;  // [depth][fault]
   const char* names[3] = {"vertical", "reverse", "normal"};
@@ -98,24 +107,29 @@ void paper002(const Options& o) {
     for (int fault = 1; fault <= 3; ++fault) {
       const int id = 100 + 10 * depth + fault;
       const auto csv = o.out + "/paper002_case" + std::to_string(id) + ".csv";
-      std::vector<ProfilePoint> p;
+      CaseResult res;
       const ground::Ramp ramp{rate, offset};
-      if (fault == 1) p = run_either(o, springs, m, hdpe, ground::VerticalDislocation{x_fault, ramp}, {}, csv);
+      if (fault == 1) res = run_either(o, springs, m, hdpe, ground::VerticalDislocation{x_fault, ramp}, {}, csv);
       else
-        p = run_either(o, springs, m, hdpe,
+        res = run_either(o, springs, m, hdpe,
                        ground::DipSlip{x_fault, z, 45.0, fault == 2 ? ground::Sense::reverse : ground::Sense::normal, ramp}, {}, csv);
-      Row r{-1e300, 0, 1e300, 0, -1e300, 1e300};
+      // ALA's uplift spring resists with Q_u however far the pipe rises; past its cover H - D/2 the
+      // crown is above the ground surface, where no spring model of the soil holds
+      const double cover = h - 0.5 * 0.125;
+      Row r{-1e300, 0, 1e300, 0, -1e300, 1e300, res.relative_uplift_m > cover};
       double up = 0;
-      for (const auto& q : p) {
+      for (const auto& q : res.profile) {
         if (q.moment_y_nm > r.m_plus) r.m_plus = q.moment_y_nm, r.x_plus = q.x_m;
         if (q.moment_y_nm < r.m_minus) r.m_minus = q.moment_y_nm, r.x_minus = q.x_m;
         r.n_max = std::max(r.n_max, q.axial_force_n);
         r.n_min = std::min(r.n_min, q.axial_force_n);
         up = std::max(up, q.displacement_m.z());
       }
-      std::printf("%-5d %-9s %5.1f %11.1f %7.2f %11.1f %7.2f %11.1f %11.1f %9.4f\n", id, names[fault - 1], h, r.m_plus, r.x_plus,
-                  r.m_minus, r.x_minus, r.n_max, r.n_min, up);
-      summary.add({static_cast<double>(id), h, static_cast<double>(fault), r.m_plus, r.x_plus, r.m_minus, r.x_minus, r.n_max, r.n_min, up});
+      std::printf("%-5d %-9s %5.1f %11.1f %7.2f %11.1f %7.2f %11.1f %11.1f %9.4f %9.4f %8.4f%s\n", id, names[fault - 1], h, r.m_plus,
+                  r.x_plus, r.m_minus, r.x_minus, r.n_max, r.n_min, up, res.relative_uplift_m, cover,
+                  r.out_of_ground ? "  out of the ground" : "");
+      summary.add({static_cast<double>(id), h, static_cast<double>(fault), r.m_plus, r.x_plus, r.m_minus, r.x_minus, r.n_max, r.n_min, up,
+                   res.relative_uplift_m, cover});
       rows.push_back(r);
     }
   }
@@ -125,15 +139,19 @@ void paper002(const Options& o) {
   auto peak = [&](int fault, int depth) { return std::max(row(fault, depth).m_plus, -row(fault, depth).m_minus); };
   for (int f = 1; f <= 3; ++f) {
     const bool compresses = row(f, 1).n_min < 0 && -row(f, 1).n_min > std::abs(row(f, 1).n_max);
-    std::printf("  %-8s: pipe in %s; peak |M| %.0f / %.0f / %.0f N m at H = 0.3 / 0.6 / 0.9 m (%s with burial); "
+    const bool none = std::max(std::abs(row(f, 1).n_min), std::abs(row(f, 1).n_max)) < 1.0;  // first order: no stretching
+    std::printf("  %-8s: %s; peak |M| %.0f / %.0f / %.0f N m at H = 0.3 / 0.6 / 0.9 m (%s with burial); "
                 "M+ %.2f m and M- %.2f m from the fault\n",
-                names[f - 1], compresses ? "compression" : "tension", peak(f, 1), peak(f, 2), peak(f, 3),
+                names[f - 1], none ? "no axial force" : compresses ? "pipe in compression" : "pipe in tension", peak(f, 1), peak(f, 2), peak(f, 3),
                 peak(f, 2) > peak(f, 1) && peak(f, 3) > peak(f, 2) ? "grows" : "does NOT grow monotonically",
                 row(f, 2).x_plus - x_fault, row(f, 2).x_minus - x_fault);
     // paper 002 sec. 3.3: vertical and reverse: M > 0 on the fixed side, < 0 on the moving side; normal: the opposite
     bool signs = true;
     for (int d = 1; d <= 3; ++d) signs &= (f == 3) == (row(f, d).x_plus > x_fault) && (f == 3) == (row(f, d).x_minus < x_fault);
     std::printf("            moment signs by side as paper 002 describes: %s\n", signs ? "yes" : "NO");
+    for (int d = 1; d <= 3; ++d)
+      if (row(f, d).out_of_ground)
+        std::printf("            H = %.1f m: the pipe rose out of the ground (ALA's springs do not hold there)\n", 0.3 * d);
   }
   std::string plot = "set terminal pngcairo size 1400,900\nset output 'paper002.png'\nset datafile separator ','\n"
                      "set multiplot layout 2,3 title 'paper 002 baseline on ALA springs: bending moment M_y and axial force N'\n";
@@ -179,19 +197,19 @@ void paper003(const Options& o) {
   const double h = 0.3, z = -h;
   auto m = Model::straight(Vec3(0, 0, z), Vec3(length, 0, z), o.elements_003, section, upvc);
   cases.push_back({"uplift_100mm", 0.0112, -0.0039,
-                   run_either(o, soil_at(h), m, upvc, ground::VerticalDislocation{1.0, {0.1, 0.1}}, pinned, o.out + "/paper003_uplift_100mm.csv")});
+                   run_either(o, soil_at(h), m, upvc, ground::VerticalDislocation{1.0, {0.1, 0.1}}, pinned, o.out + "/paper003_uplift_100mm.csv").profile});
   cases.push_back({"settlement_25mm", 0.0020, -0.0022,
                    run_either(o, soil_at(h), m, upvc, ground::Settlement{ground::FourierProfile::paper003_25mm(0.75), 0.5, 1.0, 1.0},
-                              pinned, o.out + "/paper003_settlement_25mm.csv")});
+                              pinned, o.out + "/paper003_settlement_25mm.csv").profile});
   cases.push_back({"settlement_50mm", 0.0031, -0.0033,
                    run_either(o, soil_at(h), m, upvc, ground::Settlement{ground::FourierProfile::paper003_50mm(0.75), 0.5, 1.0, 1.0},
-                              pinned, o.out + "/paper003_settlement_50mm.csv")});
+                              pinned, o.out + "/paper003_settlement_50mm.csv").profile});
   // landslide: burial 70 mm; the zone's width is not given: the central 500 mm (as the settlement)
   auto ml = Model::straight(Vec3(0, 0, -0.07), Vec3(length, 0, -0.07), o.elements_003, section, upvc);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   cases.push_back({"landslide_100mm", nan, nan,
                    run_either(o, soil_at(0.07), ml, upvc, ground::Landslide{0.5, 1.0, {0.1, 0.1}}, pinned,
-                              o.out + "/paper003_landslide_100mm.csv")});
+                              o.out + "/paper003_landslide_100mm.csv").profile});
   std::printf("%-17s %12s %7s %10s %9s %12s %7s %10s %9s\n", "case", "tension", "at m", "paper", "error", "compression", "at m", "paper",
               "error");
   for (auto& c : cases) {
