@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -144,8 +145,30 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
     friction_on = true;
   };
   if (examples::observed_since(sim, every, 0.5 * o.settle_s)) switch_friction_on();  // a resumed run past it
+  // the spring baseline's ground: ALA springs from the settled ground's bulk density, measured
+  // (sphere volumes clipped exactly) in the middle 60 % of the length above and below the pipe's
+  // band, and the surface on the foot wall away from the fault; taken as the fault starts, since
+  // by the end the moved block has left the measuring boxes partly empty
+  const double r_pipe = 0.5 * pipe_d;
+  struct GroundState {
+    double bulk_kgpm3 = 0, top_m = 0;
+    bool at_end = false;  ///< measured at the end (a run resumed after the settling)
+  };
+  auto measure_ground = [&](const auto& s) {
+    double solid = 0, volume = 0;
+    for (const auto& [z0, z1] : {std::pair{0.05, pipe_z - r_pipe - 0.03}, std::pair{pipe_z + r_pipe + 0.03, 0.85 * height}}) {
+      if (z1 - z0 < 0.05) continue;
+      const Vec3 a(0.2 * length, lo.y() + 0.05, z0), b(0.8 * length, hi.y() - 0.05, z1);
+      const double v = (b - a).prod();
+      solid += (1.0 - dem::porosity(s.soil.particles, a, b)) * v;
+      volume += v;
+    }
+    return GroundState{grain_density * solid / volume, dem::surface_height_m(s.soil.particles, 0.1 * length, 0.3 * length, lo.y(), hi.y())};
+  };
+  std::optional<GroundState> ground;
   auto observe = [&](const auto& s) {
     if (!friction_on && s.time_s() >= 0.5 * o.settle_s) switch_friction_on();
+    if (!ground && s.time_s() >= o.settle_s) ground = measure_ground(s);
     const auto prof = beam::pipe_profile(s.pipe());
     double mmax = -1e300, mmin = 1e300, nmax = -1e300, nmin = 1e300, up = -1e300;
     for (const auto& q : prof) {
@@ -183,20 +206,12 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   beam::write_pipe_profile(o.out + "/profile_dem.csv", sim.pipe());
   coupling::write_pipe_loads(o.out + "/pipe_loads.csv", sim);
 
-  // the spring baseline of the same scene: ALA springs from the settled ground's bulk density,
-  // measured (sphere volumes clipped exactly) in the middle 60 % of the length above and below the
-  // pipe's band, and the surface on the foot wall away from the fault
-  const double r_pipe = 0.5 * pipe_d;
-  double solid = 0, volume = 0;
-  for (const auto& [z0, z1] : {std::pair{0.05, pipe_z - r_pipe - 0.03}, std::pair{pipe_z + r_pipe + 0.03, 0.85 * height}}) {
-    if (z1 - z0 < 0.05) continue;
-    const Vec3 a(0.2 * length, lo.y() + 0.05, z0), b(0.8 * length, hi.y() - 0.05, z1);
-    const double v = (b - a).prod();
-    solid += (1.0 - dem::porosity(sim.soil.particles, a, b)) * v;
-    volume += v;
+  // the spring baseline of the same scene, on the ground measured as the fault started
+  if (!ground) {
+    ground = measure_ground(sim);
+    ground->at_end = true;
   }
-  const double bulk = grain_density * solid / volume;
-  const double top = dem::surface_height_m(sim.soil.particles, 0.1 * length, 0.3 * length, lo.y(), hi.y());
+  const double bulk = ground->bulk_kgpm3, top = ground->top_m;
   std::size_t outside = 0;
   for (index_t i = 0; i < n; ++i) {
     const Vec3 x = sim.soil.particles.position_m.col(i);
@@ -204,7 +219,8 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   }
   std::printf("grains outside the container at the end: %zu of %zu\n", outside, n);
   const double burial = top - pipe_z;
-  std::printf("settled ground: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), surface at z = %.3f m, burial %.3f m\n", bulk,
+  std::printf("settled ground%s: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), surface at z = %.3f m, burial %.3f m\n",
+              ground->at_end ? " (measured at the end: the run resumed after the settling)" : " as the fault started", bulk,
               1.0 - bulk / grain_density, top, burial);
   auto springs = soil::Springs::ala({pipe_d, std::max(burial, 0.5 * pipe_d), bulk * 9.81, phi_deg});
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);
