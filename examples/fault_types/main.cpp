@@ -60,13 +60,21 @@ struct Options {
 /// largest magnitude (signed, tension > 0), for DEM and for springs.
 struct Peaks {
   double moment_foot_nm = 0, moment_hanging_nm = 0, axial_n = 0, axial_max_n = 0, axial_min_n = 0;
+  /// the same peaks within `near_m` of the fault: in shallow cases the held ends' moments can be
+  /// the larger (full scale, vertical at 0.3 m: 1469 N m at the fixed end, 812 near the fault)
+  double near_foot_nm = 0, near_hanging_nm = 0;
 };
 template <class P>
-Peaks peaks_of(const P& pipe, double fault_x) {
+Peaks peaks_of(const P& pipe, double fault_x, double near_m) {
   Peaks k{0, 0, 0, -1e300, 1e300};
   for (const auto& q : beam::pipe_profile(pipe)) {
-    auto& m = q.x_m < fault_x ? k.moment_foot_nm : k.moment_hanging_nm;
+    const bool foot = q.x_m < fault_x;
+    auto& m = foot ? k.moment_foot_nm : k.moment_hanging_nm;
     m = std::max(m, std::abs(q.moment_y_nm));
+    if (std::abs(q.x_m - fault_x) <= near_m) {
+      auto& near = foot ? k.near_foot_nm : k.near_hanging_nm;
+      near = std::max(near, std::abs(q.moment_y_nm));
+    }
     if (std::abs(q.axial_force_n) > std::abs(k.axial_n)) k.axial_n = q.axial_force_n;
     k.axial_max_n = std::max(k.axial_max_n, q.axial_force_n);
     k.axial_min_n = std::min(k.axial_min_n, q.axial_force_n);
@@ -226,12 +234,15 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);
   baseline.run((fault.duration_s() - o.settle_s) / 60.0, {}, fault.duration_s());
   beam::write_pipe_profile(o.out + "/profile_springs.csv", baseline.pipe());
-  CaseResult result{peaks_of(sim.pipe(), 0.5 * length), peaks_of(baseline.pipe(), 0.5 * length), n, 0.0};
+  const double near = 0.15 * length;  // 2.1 m at full scale
+  CaseResult result{peaks_of(sim.pipe(), 0.5 * length, near), peaks_of(baseline.pipe(), 0.5 * length, near), n, 0.0};
   const auto& d = result.dem;
   const auto& sp = result.springs;
-  std::printf("%-8s %14s %14s %12s %12s\n", "", "|M| foot N m", "|M| hang. N m", "N max N", "N min N");
-  std::printf("%-8s %14.1f %14.1f %12.1f %12.1f\n%-8s %14.1f %14.1f %12.1f %12.1f\n", "DEM", d.moment_foot_nm, d.moment_hanging_nm,
-              d.axial_max_n, d.axial_min_n, "springs", sp.moment_foot_nm, sp.moment_hanging_nm, sp.axial_max_n, sp.axial_min_n);
+  std::printf("%-8s %14s %14s %12s %12s   within %.2f m of the fault: |M| foot, hanging N m\n", "", "|M| foot N m", "|M| hang. N m",
+              "N max N", "N min N", near);
+  std::printf("%-8s %14.1f %14.1f %12.1f %12.1f   %10.1f %10.1f\n%-8s %14.1f %14.1f %12.1f %12.1f   %10.1f %10.1f\n", "DEM",
+              d.moment_foot_nm, d.moment_hanging_nm, d.axial_max_n, d.axial_min_n, d.near_foot_nm, d.near_hanging_nm, "springs",
+              sp.moment_foot_nm, sp.moment_hanging_nm, sp.axial_max_n, sp.axial_min_n, sp.near_foot_nm, sp.near_hanging_nm);
   char scale[48];  // the nominal burial: the settled one is printed above
   if (o.scale >= 1.0) std::snprintf(scale, sizeof scale, "full scale, burial %.2g m", o.burial_m);
   else std::snprintf(scale, sizeof scale, "scale %.2g, burial %.2g m", o.scale, o.burial_m);
@@ -335,7 +346,9 @@ int main(int argc, char** argv) {
     // the nine cases of paper 002 as one batch, each in its own folder
     const std::string root = o.out;
     io::CsvTable table(root + "/batch.csv", {"fault", "burial_m", "grains", "dem_moment_foot_nm", "dem_moment_hanging_nm", "dem_axial_n",
-                                             "springs_moment_foot_nm", "springs_moment_hanging_nm", "springs_axial_n", "wall_s"});
+                                             "springs_moment_foot_nm", "springs_moment_hanging_nm", "springs_axial_n", "wall_s",
+                                             "dem_near_fault_moment_foot_nm", "dem_near_fault_moment_hanging_nm",
+                                             "springs_near_fault_moment_foot_nm", "springs_near_fault_moment_hanging_nm"});
     std::vector<std::pair<std::string, CaseResult>> all;
     const char* faults[] = {"vertical", "reverse", "normal"};
     for (int f = 0; f < 3; ++f)
@@ -347,7 +360,8 @@ int main(int argc, char** argv) {
         const auto r = run_case(c, faults[f], h);
         if (r.exit_code != 0) return r.exit_code;
         table.add({static_cast<double>(f), h, static_cast<double>(r.grains), r.dem.moment_foot_nm, r.dem.moment_hanging_nm, r.dem.axial_n,
-                   r.springs.moment_foot_nm, r.springs.moment_hanging_nm, r.springs.axial_n, r.wall_s});
+                   r.springs.moment_foot_nm, r.springs.moment_hanging_nm, r.springs.axial_n, r.wall_s, r.dem.near_foot_nm,
+                   r.dem.near_hanging_nm, r.springs.near_foot_nm, r.springs.near_hanging_nm});
         table.write();
         all.emplace_back(std::string(faults[f]) + " " + std::to_string(h).substr(0, 3), r);
       }
