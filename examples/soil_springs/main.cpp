@@ -82,7 +82,8 @@ Peak peak_abs(const std::vector<ProfilePoint>& p, F field, double x_lo, double x
 
 void paper002(const Options& o) {
   const double length = 14.0, x_fault = 7.0, surface_z = 1.0, offset = 0.30, rate = 0.5;
-  const auto section = AnnularSection::from_diameters(0.125, 0.125 - 2 * 0.0114);
+  const double pipe_d = 0.125, pipe_t = 0.0114;  // paper 002 table 2 [m]
+  const auto section = AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t);
   const LinearElastic hdpe{1.0e9, 0.46, 950.0};  // density not given in paper 002 (REFERENCES.md)
   const double gamma = 2400.0 * (1.0 - o.porosity_002) * 9.81;  // bulk unit weight of the DEM ground
   std::printf("paper 002 baseline: HDPE D 0.125 m t 0.0114 m E 1 GPa, %d elements over 14 m, ALA springs "
@@ -103,7 +104,7 @@ void paper002(const Options& o) {
   for (int depth = 1; depth <= 3; ++depth) {
     const double h = 0.3 * depth, z = surface_z - h;
     auto m = Model::straight(Vec3(0, 0, z), Vec3(length, 0, z), o.elements_002, section, hdpe);
-    const auto springs = soil::Springs::ala({0.125, h, gamma, 35.0});
+    const auto springs = soil::Springs::ala({pipe_d, h, gamma, 35.0});
     for (int fault = 1; fault <= 3; ++fault) {
       const int id = 100 + 10 * depth + fault;
       const auto csv = o.out + "/paper002_case" + std::to_string(id) + ".csv";
@@ -115,7 +116,7 @@ void paper002(const Options& o) {
                        ground::DipSlip{x_fault, z, 45.0, fault == 2 ? ground::Sense::reverse : ground::Sense::normal, ramp}, {}, csv);
       // ALA's uplift spring resists with Q_u however far the pipe rises; past its cover H - D/2 the
       // crown is above the ground surface, where no spring model of the soil holds
-      const double cover = h - 0.5 * 0.125;
+      const double cover = h - 0.5 * pipe_d;
       Row r{-1e300, 0, 1e300, 0, -1e300, 1e300, res.relative_uplift_m > cover};
       double up = 0;
       for (const auto& q : res.profile) {
