@@ -31,12 +31,14 @@ void configure(SoilT& soil) {
 TEST_CASE("Verlet pairs with a skin give the same bits as a search at every step") {
   // Brute force with no skin rebuilds every step, so its histories are carried by key at every
   // step; the Verlet list keeps them in place between rebuilds. Zero forces of the extra
-  // candidate pairs add nothing, so the two runs must agree to the bit.
+  // candidate pairs add nothing, so the two runs must agree to the bit. Sums follow memory order
+  // (contact_list.hpp), so the Verlet run keeps the input order like brute force.
   Frictional<search::BruteForce> every;
   Frictional<search::VerletCells> verlet;
   configure(every);
   configure(verlet);
   verlet.search.skin = 1e-3;
+  verlet.reorder_by_cell = false;
   test::lattice(every, 5, 3e-3, 5e-3);
   test::lattice(verlet, 5, 3e-3, 5e-3);
   every.walls[0].velocity_mps = verlet.walls[0].velocity_mps = Vec3(0, 0.05, 0);  // shear the x-low wall

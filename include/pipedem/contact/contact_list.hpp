@@ -20,8 +20,10 @@ struct IndexPair {
 /// Keys are (permanent id of i) << 32 | (permanent id of j, or the wall index), so histories
 /// survive reordering. Pairs are stored in memory order (by the smaller current index) for the
 /// force loop; a key-sorted view merges old and new histories at a rebuild. The gather table lists,
-/// per particle, its pairs in key order (entry = 2 pair + is_j), so a per-particle sum adds the
-/// same terms in the same order whatever the memory order and the thread count.
+/// per particle, its pairs in memory order (entry = 2 pair + is_j), which is the order of the other
+/// body's current index: a per-particle sum adds the same terms in the same order whatever the
+/// thread count, and a one-thread loop that adds each pair to its particles at once (Soil) gets
+/// the same bits.
 template <class History>
 struct ContactList {
   std::vector<IndexPair> pairs;
@@ -116,7 +118,7 @@ struct ContactList {
     for (std::size_t k = 0; k < n; ++k) gather_offsets[k + 1] += gather_offsets[k];
     gather_entries.resize(gather_offsets[n]);
     fill_.assign(gather_offsets.begin(), gather_offsets.end() - 1);
-    for (const std::uint32_t q : by_key_) {  // in key order, so each particle's entries are too
+    for (std::uint32_t q = 0; q < pairs.size(); ++q) {  // in memory order
       gather_entries[fill_[pairs[q].i]++] = 2 * q;
       if (j_is_particle) gather_entries[fill_[pairs[q].j]++] = 2 * q + 1;
     }

@@ -2,6 +2,7 @@
 /// \file
 /// \brief The DEM soil: particles, walls and contacts composed at compile time from policies.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -120,8 +121,9 @@ struct TimeStepSettings {
 /// Set the public members, add particles and walls, then call step() or run(): the first step
 /// validates everything (input_error names the field) and builds the contact list.
 /// One step: kick-drift with the rebuild check in one pass, rebuild if some particle moved more
-/// than half the skin, pair forces into pair arrays in parallel, a per-particle gather in a fixed
-/// order with gravity and (when nothing else adds forces) the closing kick in the same pass.
+/// than half the skin, pair forces added to their particles by the thread that owns them, in a
+/// fixed order, with gravity and (when nothing else adds forces) the closing kick of each particle
+/// as soon as its sum is complete.
 template <contact::ContactLaw Law, class Rolling = none, integrate::Integrator Integrator = integrate::VelocityVerlet,
           search::ContactSearch Search = search::VerletCells, class Cohesion = none, class Periodic = none,
           class Energy = none>
@@ -731,7 +733,85 @@ class Soil {
     return out;
   }
 
-  /// One particle-particle pair: force on i, torques on i and j, updated history.
+  /// \brief A block of particle-particle pairs [q0, q1): forces on i, torques on i and j, updated
+  /// histories. Into the pair arrays for the gather, or (Scatter) added to the particles' sums at
+  /// once, in pair order. Scattering, a pair whose larger index is `shared_from` or beyond is shared
+  /// with a later thread's particles: shared_pairs has computed it, and only its smaller-index part
+  /// is added here, in its place in the order. Two passes: the first finds which pairs touch (lists
+  /// without a branch), the second computes only those, so neither mispredicts on the mix and the
+  /// second's square roots and divisions of successive pairs overlap.
+  template <bool Scatter>
+  void pair_block(std::size_t q0, std::size_t q1, [[maybe_unused]] index_t shared_from, double dt, double min_fn) {
+    constexpr std::uint32_t shared_bit = 1u << 31;
+    std::array<std::uint32_t, pair_block_size> touching, apart;
+    std::size_t n_touching = 0, n_apart = 0;
+    for (std::size_t q = q0; q < q1; ++q) {
+      const auto [i, j] = pp_.pairs[q];
+      Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
+      if constexpr (has_periodic) periodic.minimum_image(d);
+      const double rs = particles.radius_m[i] + particles.radius_m[j];
+      bool touches = d.squaredNorm() < rs * rs;
+      if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
+      bool shared = false;
+      if constexpr (Scatter) shared = std::max(i, j) >= shared_from;
+      touching[n_touching] = apart[n_apart] = static_cast<std::uint32_t>(q) | (shared ? shared_bit : 0u);
+      n_touching += touches || shared;
+      n_apart += !(touches || shared);
+    }
+    for (std::size_t k = 0; k < n_apart; ++k) pair_apart<Scatter>(apart[k]);
+    for (std::size_t k = 0; k < n_touching; ++k) {
+      const std::uint32_t e = touching[k];
+      if constexpr (Scatter) {
+        if (e & shared_bit) {  // a shared pair (rare: it spans two threads' particles)
+          const auto q = static_cast<Eigen::Index>(e & ~shared_bit);
+          const auto [i, j] = pp_.pairs[static_cast<std::size_t>(q)];
+          if (i < j) {
+            particles.force_n.col(i) += pair_force_.col(q);
+            particles.torque_nm.col(i) += pair_torque_.col(2 * q);
+          } else {
+            particles.force_n.col(j) -= pair_force_.col(q);
+            particles.torque_nm.col(j) += pair_torque_.col(2 * q + 1);
+          }
+          continue;
+        }
+      }
+      pair_kernel<Scatter>(e, dt, min_fn);
+    }
+  }
+
+  /// The pairs of [q0, q1) whose larger index is `shared_from` or beyond, into the pair arrays (the
+  /// first pass of a scattering step: see pair_block).
+  void shared_pairs(std::size_t q0, std::size_t q1, index_t shared_from, double dt, double min_fn) {
+    for (std::size_t q = q0; q < q1; ++q) {
+      const auto [i, j] = pp_.pairs[q];
+      if (std::max(i, j) < shared_from) continue;
+      Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
+      if constexpr (has_periodic) periodic.minimum_image(d);
+      const double rs = particles.radius_m[i] + particles.radius_m[j];
+      bool touches = d.squaredNorm() < rs * rs;
+      if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
+      if (touches) pair_kernel<false>(q, dt, min_fn);
+      else pair_apart<false>(q);
+    }
+  }
+
+  /// A pair that does not touch: its history ends (and, into the arrays, its forces are zero).
+  template <bool Scatter>
+  void pair_apart(std::size_t q) {
+    History& h = pp_.history[q];
+    if constexpr (!Scatter) {
+      const auto qi = static_cast<Eigen::Index>(q);
+      pair_force_.col(qi).setZero();
+      pair_torque_.col(2 * qi).setZero();
+      pair_torque_.col(2 * qi + 1).setZero();
+      if constexpr (tracks_energy) energy_dropped(energy_.pairs, qi, 2 * qi, 2 * qi + 1, h);
+    }
+    h = History{};
+  }
+  static constexpr std::size_t pair_block_size = 256;
+
+  /// One particle-particle pair that touches (or is bonded): see pair_block.
+  template <bool Scatter>
   PIPEDEM_INLINE void pair_kernel(std::size_t q, double dt, double min_fn) {
     const auto [i, j] = pp_.pairs[q];
     History& h = pp_.history[q];
@@ -740,16 +820,6 @@ class Soil {
     if constexpr (has_periodic) periodic.minimum_image(d);
     const double ri = particles.radius_m[i], rj = particles.radius_m[j];
     const double rs = ri + rj, dist_sq = d.squaredNorm();
-    bool bonded = false;
-    if constexpr (has_cohesion) bonded = h.bond.bonded;
-    if (dist_sq >= rs * rs && !bonded) {
-      pair_force_.col(qi).setZero();
-      pair_torque_.col(2 * qi).setZero();
-      pair_torque_.col(2 * qi + 1).setZero();
-      if constexpr (tracks_energy) energy_dropped(energy_.pairs, qi, 2 * qi, 2 * qi + 1, h);
-      h = History{};
-      return;
-    }
     const double dist = std::sqrt(dist_sq);
     const Vec3 n = d * (1.0 / dist);  // one division, not three
     const double overlap = rs - dist;
@@ -763,6 +833,13 @@ class Soil {
     if constexpr (has_rolling) {
       ti += r.rolling_moment_nm;
       tj -= r.rolling_moment_nm;
+    }
+    if constexpr (Scatter) {
+      particles.force_n.col(i) += r.force.force_on_i_n;
+      particles.force_n.col(j) -= r.force.force_on_i_n;
+      particles.torque_nm.col(i) += ti;
+      particles.torque_nm.col(j) += tj;
+      return;
     }
     pair_force_.col(qi) = r.force.force_on_i_n;
     pair_torque_.col(2 * qi) = ti;
@@ -803,7 +880,8 @@ class Soil {
     e.rolling_released_j[q] = h.energy.rolling_j;
   }
 
-  /// One particle-wall pair.
+  /// One particle-wall pair (Scatter: as pair_kernel).
+  template <bool Scatter>
   PIPEDEM_INLINE void wall_kernel(std::size_t q, double dt, double min_fn) {
     const auto [i, w] = wp_.pairs[q];
     History& h = wp_.history[q];
@@ -814,6 +892,10 @@ class Soil {
     bool bonded = false;
     if constexpr (has_cohesion) bonded = h.bond.bonded;
     if (t.overlap_m <= 0.0 && !bonded) {
+      if constexpr (Scatter) {
+        h = History{};
+        return;
+      }
       wall_force_.col(qi).setZero();
       wall_torque_.col(qi).setZero();
       if constexpr (tracks_energy) energy_dropped(energy_.walls, qi, qi, qi, h);
@@ -828,6 +910,11 @@ class Soil {
     const Response r = respond(*wall_law, c, h, dt, min_fn);
     Vec3 ti = -li * t.normal.cross(r.force.tangential_n);
     if constexpr (has_rolling) ti += r.rolling_moment_nm;
+    if constexpr (Scatter) {
+      particles.force_n.col(i) += r.force.force_on_i_n;
+      particles.torque_nm.col(i) += ti;
+      return;
+    }
     wall_force_.col(qi) = r.force.force_on_i_n;
     wall_torque_.col(qi) = ti;
     if constexpr (tracks_energy) {
@@ -854,12 +941,64 @@ class Soil {
     const auto np = static_cast<std::int64_t>(pp_.size());
     const auto nw = static_cast<std::int64_t>(wp_.size());
     const auto n = static_cast<std::int64_t>(particles.size());
+    if constexpr (!tracks_energy) {
+      // Each thread owns a contiguous range of particles and the pairs whose smaller index is in it
+      // (memory order), and adds each pair to its particles at once, in pair order: for every
+      // particle that is the order of the other body's index, the order of the gather table
+      // (contact_list.hpp). A pair that reaches into a later range is computed first into the pair
+      // arrays; the later thread adds it first (its smaller index comes first) and the owner in its
+      // place. Same terms in the same order for every particle, so the same bits for any thread
+      // count, with no gather pass and (one thread) no pair arrays.
+#pragma omp parallel
+      {
+        int thread = 0, threads = 1;
+#if defined(_OPENMP)
+        thread = omp_get_thread_num();
+        threads = omp_get_num_threads();
+#endif
+        const auto first = static_cast<index_t>(n * thread / threads);
+        const auto last = static_cast<index_t>(n * (thread + 1) / threads);
+        const auto lo = [](const contact::IndexPair& p) { return std::min(p.i, p.j); };
+        const std::size_t q0 = first_pair(pp_, first, lo), q1 = first_pair(pp_, last, lo);
+        if (threads > 1) {
+          shared_pairs(q0, q1, last, dt, min_fn);
+#pragma omp barrier
+        }
+        for (index_t k = first; k < last; ++k) {
+          const auto i = static_cast<Eigen::Index>(k);
+          Vec3 f = particles.mass_kg[i] * gravity_mps2;
+          Vec3 t = Vec3::Zero();
+          for (std::uint32_t e = pp_.gather_offsets[k]; e < pp_.gather_offsets[k + 1]; ++e) {
+            // the pairs with an earlier thread's particles lead the particle's entries
+            const std::uint32_t entry = pp_.gather_entries[e];
+            if (lo(pp_.pairs[entry >> 1]) >= first) break;
+            const double sign = 1.0 - 2.0 * static_cast<double>(entry & 1u);
+            f += sign * pair_force_.col(static_cast<Eigen::Index>(entry >> 1));
+            t += pair_torque_.col(static_cast<Eigen::Index>(entry));
+          }
+          particles.force_n.col(i) = f;
+          particles.torque_nm.col(i) = t;
+        }
+        for (std::size_t q = q0; q < q1; q += pair_block_size)
+          pair_block<true>(q, std::min(q1, q + pair_block_size), last, dt, min_fn);
+        const auto by_particle = [](const contact::IndexPair& p) { return p.i; };
+        const std::size_t w1 = first_pair(wp_, last, by_particle);
+        for (std::size_t q = first_pair(wp_, first, by_particle); q < w1; ++q) wall_kernel<true>(q, dt, min_fn_wall);
+        if constexpr (Close)
+          for (index_t k = first; k < last; ++k) integrator.second_half(particles, static_cast<Eigen::Index>(k), dt);
+      }
+      return;
+    }
 #pragma omp parallel
     {
+      const std::int64_t blocks = (np + static_cast<std::int64_t>(pair_block_size) - 1) / static_cast<std::int64_t>(pair_block_size);
 #pragma omp for schedule(static) nowait
-      for (std::int64_t q = 0; q < np; ++q) pair_kernel(static_cast<std::size_t>(q), dt, min_fn);
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        const auto q0 = static_cast<std::size_t>(b) * pair_block_size;
+        pair_block<false>(q0, std::min(static_cast<std::size_t>(np), q0 + pair_block_size), 0, dt, min_fn);
+      }
 #pragma omp for schedule(static)
-      for (std::int64_t q = 0; q < nw; ++q) wall_kernel(static_cast<std::size_t>(q), dt, min_fn_wall);
+      for (std::int64_t q = 0; q < nw; ++q) wall_kernel<false>(static_cast<std::size_t>(q), dt, min_fn_wall);
       // gather: each particle sums its pairs in the order of the gather table
 #pragma omp for schedule(static)
       for (std::int64_t k = 0; k < n; ++k) {
@@ -885,6 +1024,14 @@ class Soil {
       }
     }
     if constexpr (tracks_energy) energy_tally(wall_dt);
+  }
+
+  /// The first pair of `list` (memory order) whose `key` index is `k` or more.
+  template <class Key>
+  static std::size_t first_pair(const contact_list_type& list, index_t k, Key key) {
+    const auto it = std::partition_point(list.pairs.begin(), list.pairs.end(),
+                                         [&](const contact::IndexPair& p) { return key(p) < k; });
+    return static_cast<std::size_t>(it - list.pairs.begin());
   }
 
   /// Size the energy work space to the pair lists and the particles.
