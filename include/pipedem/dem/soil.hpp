@@ -737,20 +737,23 @@ class Soil {
   /// histories. Into the pair arrays for the gather, or (Scatter) added to the particles' sums at
   /// once, in pair order. Scattering, a pair whose larger index is `shared_from` or beyond is shared
   /// with a later thread's particles: shared_pairs has computed it, and only its smaller-index part
-  /// is added here, in its place in the order. Two passes: the first finds which pairs touch (lists
-  /// without a branch), the second computes only those, so neither mispredicts on the mix and the
-  /// second's square roots and divisions of successive pairs overlap.
+  /// is added here, in its place in the order. Three passes: the first finds which pairs touch (lists
+  /// without a branch), the second takes the square roots and reciprocals of their distances in a
+  /// loop of nothing else (the compiler keeps several in flight), the third computes only the
+  /// touching pairs, so none mispredicts on the mix.
   template <bool Scatter>
   void pair_block(std::size_t q0, std::size_t q1, [[maybe_unused]] index_t shared_from, double dt, double min_fn) {
     constexpr std::uint32_t shared_bit = 1u << 31;
     std::array<std::uint32_t, pair_block_size> touching, apart;
+    std::array<double, pair_block_size> dist, inv_dist;
     std::size_t n_touching = 0, n_apart = 0;
     for (std::size_t q = q0; q < q1; ++q) {
       const auto [i, j] = pp_.pairs[q];
       Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
       if constexpr (has_periodic) periodic.minimum_image(d);
       const double rs = particles.radius_m[i] + particles.radius_m[j];
-      bool touches = d.squaredNorm() < rs * rs;
+      dist[n_touching] = d.squaredNorm();
+      bool touches = dist[n_touching] < rs * rs;
       if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
       bool shared = false;
       if constexpr (Scatter) shared = std::max(i, j) >= shared_from;
@@ -759,6 +762,10 @@ class Soil {
       n_apart += !(touches || shared);
     }
     for (std::size_t k = 0; k < n_apart; ++k) pair_apart<Scatter>(apart[k]);
+    for (std::size_t k = 0; k < n_touching; ++k) {
+      dist[k] = std::sqrt(dist[k]);
+      inv_dist[k] = 1.0 / dist[k];  // one division, not three
+    }
     for (std::size_t k = 0; k < n_touching; ++k) {
       const std::uint32_t e = touching[k];
       if constexpr (Scatter) {
@@ -775,7 +782,7 @@ class Soil {
           continue;
         }
       }
-      pair_kernel<Scatter>(e, dt, min_fn);
+      pair_kernel<Scatter>(e, dist[k], inv_dist[k], dt, min_fn);
     }
   }
 
@@ -787,10 +794,11 @@ class Soil {
       if (std::max(i, j) < shared_from) continue;
       Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
       if constexpr (has_periodic) periodic.minimum_image(d);
-      const double rs = particles.radius_m[i] + particles.radius_m[j];
-      bool touches = d.squaredNorm() < rs * rs;
+      const double rs = particles.radius_m[i] + particles.radius_m[j], dist_sq = d.squaredNorm();
+      bool touches = dist_sq < rs * rs;
       if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
-      if (touches) pair_kernel<false>(q, dt, min_fn);
+      const double dist = std::sqrt(dist_sq);
+      if (touches) pair_kernel<false>(q, dist, 1.0 / dist, dt, min_fn);
       else pair_apart<false>(q);
     }
   }
@@ -810,19 +818,17 @@ class Soil {
   }
   static constexpr std::size_t pair_block_size = 256;
 
-  /// One particle-particle pair that touches (or is bonded): see pair_block.
+  /// One particle-particle pair that touches (or is bonded), its centres `dist` apart: see pair_block.
   template <bool Scatter>
-  PIPEDEM_INLINE void pair_kernel(std::size_t q, double dt, double min_fn) {
+  PIPEDEM_INLINE void pair_kernel(std::size_t q, double dist, double inv_dist, double dt, double min_fn) {
     const auto [i, j] = pp_.pairs[q];
     History& h = pp_.history[q];
     const auto qi = static_cast<Eigen::Index>(q);
     Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
     if constexpr (has_periodic) periodic.minimum_image(d);
     const double ri = particles.radius_m[i], rj = particles.radius_m[j];
-    const double rs = ri + rj, dist_sq = d.squaredNorm();
-    const double dist = std::sqrt(dist_sq);
-    const Vec3 n = d * (1.0 / dist);  // one division, not three
-    const double overlap = rs - dist;
+    const Vec3 n = d * inv_dist;
+    const double overlap = ri + rj - dist;
     const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;  // centre to contact point
     const Vec3 wi = particles.spin_radps.col(i), wj = particles.spin_radps.col(j);
     const Vec3 v = particles.velocity_mps.col(i) - particles.velocity_mps.col(j) - (li * wi + lj * wj).cross(n);
