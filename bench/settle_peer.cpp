@@ -1,16 +1,35 @@
 // The peers' settle scene, timed as ../shared/peers/compare.sh calls it:
 //   settle_peer --pts pts_N.txt --settle 10000 --steps 2000
 // Prints us/particle-step (timed steps only) and contacts/particle (particle-particle contacts at
-// the end). Honours OMP_NUM_THREADS.
+// the end), and state=<hash> of the final positions and velocities in id order, so that two builds
+// or thread counts can be checked for the same bits. Honours OMP_NUM_THREADS.
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #if defined(_OPENMP)
 #include <omp.h>
 #endif
 
 #include "../examples/settle/settle_scene.hpp"
+
+/// FNV-1a over the bytes of every particle's position and velocity, in the order of the ids.
+std::uint64_t state_hash(const pipedem::dem::ParticleSet& p) {
+  std::vector<pipedem::index_t> by_id(static_cast<std::size_t>(p.size()));
+  for (pipedem::index_t k = 0; k < p.size(); ++k) by_id[p.id[k]] = k;
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto k : by_id)
+    for (int a = 0; a < 3; ++a)
+      for (const double x : {p.position_m(a, k), p.velocity_mps(a, k)}) {
+        unsigned char b[sizeof x];
+        std::memcpy(b, &x, sizeof x);
+        for (const unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+      }
+  return h;
+}
 
 int main(int argc, char** argv) {
   std::string pts;
@@ -40,11 +59,11 @@ int main(int argc, char** argv) {
 #if defined(_OPENMP)
     threads = omp_get_max_threads();
 #endif
-    std::printf("PIPEDEM N=%zu threads=%d steps=%zu wall=%.3f s rebuilds_timed=%zu candidates/particle=%.2f wall_pairs=%zu us/particle-step=%.4f contacts/particle=%.3f\n",
+    std::printf("PIPEDEM N=%zu threads=%d steps=%zu wall=%.3f s rebuilds_timed=%zu candidates/particle=%.2f wall_pairs=%zu us/particle-step=%.4f contacts/particle=%.3f state=%016llx\n",
                 soil.particles.size(), threads, timed, wall, soil.rebuild_count() - rebuilds,
                 static_cast<double>(soil.particle_contacts().size()) / static_cast<double>(soil.particles.size()), soil.wall_contacts().size(),
                 wall / static_cast<double>(timed) / static_cast<double>(soil.particles.size()) * 1e6,
-                settle::contacts_per_particle(soil));
+                settle::contacts_per_particle(soil), static_cast<unsigned long long>(state_hash(soil.particles)));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "settle_peer: %s\n", e.what());
     return 1;

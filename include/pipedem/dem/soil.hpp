@@ -762,9 +762,11 @@ class Soil {
       n_apart += !(touches || shared);
     }
     for (std::size_t k = 0; k < n_apart; ++k) pair_apart<Scatter>(apart[k]);
-    for (std::size_t k = 0; k < n_touching; ++k) {
-      dist[k] = std::sqrt(dist[k]);
-      inv_dist[k] = 1.0 / dist[k];  // one division, not three
+    {  // Eigen's packets: two or more square roots and divisions per instruction, correctly rounded as one by one
+      const auto n = static_cast<Eigen::Index>(n_touching);
+      Eigen::Map<Eigen::ArrayXd> r(dist.data(), n);
+      r = r.sqrt();
+      Eigen::Map<Eigen::ArrayXd>(inv_dist.data(), n) = r.inverse();  // one division, not three
     }
     for (std::size_t k = 0; k < n_touching; ++k) {
       const std::uint32_t e = touching[k];
