@@ -188,6 +188,36 @@ TEST_CASE("the pipe profile: a cantilever's moments -P (L - x) and crown strains
   std::filesystem::remove(path);
 }
 
+TEST_CASE("a profile's change since a reference state: superposition of two tip loads on a linear cantilever") {
+  // small displacement, linear: the change from load A to load B is the profile under B - A alone
+  const double l = 2.4;
+  auto m = cantilever(6, l);
+  using Linear = Pipe<EulerBernoulli, LinearElastic, SmallDisplacement, Static>;
+  auto tip = [&](double fz, double fy) {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.dofs()));
+    f[Model::dof(6, 2)] = fz;
+    f[Model::dof(6, 1)] = fy;
+    Linear pipe(m, steel);
+    pipe.advance(1.0, f);
+    return pipe_profile(pipe);
+  };
+  const auto a = tip(-3e3, 1e3), b = tip(-8e3, -2e3), difference = tip(-5e3, -3e3);
+  const auto change = profile_change(b, a);
+  REQUIRE(change.size() == difference.size());
+  const double ei = 2.0e11 * tube.second_moment_m4();
+  for (std::size_t k = 0; k < change.size(); ++k) {
+    const double scale_m = 8e3 * l * l * l / ei, scale_nm = 8e3 * l;
+    CHECK(std::abs(change[k].displacement_m.z() - difference[k].displacement_m.z()) < 1e-9 * scale_m);
+    CHECK(std::abs(change[k].displacement_m.y() - difference[k].displacement_m.y()) < 1e-9 * scale_m);
+    CHECK(std::abs(change[k].moment_y_nm - difference[k].moment_y_nm) < 1e-9 * scale_nm);
+    CHECK(std::abs(change[k].moment_z_nm - difference[k].moment_z_nm) < 1e-9 * scale_nm);
+    const double strain_scale = scale_nm * 0.5 * 0.1778 / ei;
+    CHECK(std::abs(change[k].crown_strain - difference[k].crown_strain) < 1e-9 * strain_scale);
+    CHECK(std::abs(change[k].springline_minus_y_strain - difference[k].springline_minus_y_strain) < 1e-9 * strain_scale);
+  }
+  CHECK_THROWS_AS(profile_change(b, std::vector<ProfilePoint>(a.begin(), a.end() - 1)), input_error);
+}
+
 TEST_CASE("bad solver input names the field") {
   auto m = cantilever(2);
   using P = Pipe<EulerBernoulli, LinearElastic, SmallDisplacement, Newmark>;
