@@ -116,7 +116,31 @@ TEST_CASE("container parts: the floor is cut at the fault's trace and each piece
   CHECK(foot_extent == doctest::Approx(7.5));
   Settlement s{FourierProfile::paper003_50mm(0.75), 0.5, 1.0, 1.0};
   const auto sp = s.container(Vec3(0, 0, 0), Vec3(1.5, 0.5, 0.5));
-  CHECK(sp.size() == 4 + 2 + 10);  // four side and end walls, the floor outside the zone, ten strips
+  CHECK(sp.size() == 4 + 2 + 10 + 11);  // four side and end walls, the floor outside the zone, ten strips, their steps
+  // at the full settlement (every part moved for time_to_full_s): strip 2 (0.60-0.65 m) sinks
+  // W(0.625) = 35.9 mm, strip 1 (0.55-0.60 m) W(0.575) = 23.6 mm
+  const double w1 = s.profile_m(0.575), w2 = s.profile_m(0.625);
+  CHECK(w2 - w1 == doctest::Approx(0.0123).epsilon(0.02));
+  auto at_end = [&](walls::Wall w, const Vec3& v) {
+    w.point_m += v * s.time_to_full_s;
+    return w;
+  };
+  // a grain of radius 6 mm resting on strip 2 against the step at x 0.60, its centre 6.3 mm below
+  // strip 1's face: the step face holds it with its own small overlap (1 mm), and strip 1 does not touch it
+  const Vec3 grain(0.6 + 0.005, 0.25, -w2 + 0.006);
+  double step_overlap = -1, strip1_overlap = -1;
+  for (const auto& p : sp) {
+    const auto t = at_end(p.wall, p.velocity_mps).touch(grain, 0.006);
+    if (p.name.rfind("step face", 0) == 0 && t.overlap_m > 0.0) step_overlap = t.overlap_m;
+    if (p.name == "floor strip 1") strip1_overlap = t.overlap_m;
+  }
+  CHECK(step_overlap == doctest::Approx(0.001).epsilon(1e-6));
+  CHECK(strip1_overlap < 0.0);
+  // a grain at the bottom of the trough against a side wall (y 0 face) touches it: the box alone ends at z = 0
+  bool side = false;
+  for (const auto& p : sp)
+    if (p.name == "wall" && p.wall.normal.y() > 0.5) side = at_end(p.wall, p.velocity_mps).touch(Vec3(0.75, 0.007, -0.04), 0.008).overlap_m > 0.0;
+  CHECK(side);
   CHECK(s.container(Vec3(0, 0, 0), Vec3(1.5, 0.5, 0.5), 0b001111).size() == 4);  // the face mask, not a strip count
   double fastest = 0;
   for (const auto& p : sp) fastest = std::max(fastest, -p.velocity_mps.z());

@@ -35,12 +35,14 @@ struct Settlement {
   double time_to_full_s = 1.0;  ///< time to reach the full profile [s]
   int floor_strips = 10;        ///< pieces of the DEM container's floor across the zone
   double start_s = 0.0;         ///< when the ground starts to sink [s] (a DEM soil settles first)
+  double grain_radius_m = 0.01; ///< the largest grain radius [m]: the container's margins (step faces, side walls)
 
   void validate() const {
     if (!profile_m) throw input_error("settlement.profile_m", "empty", "a function W(x) [m]");
     if (!(zone_hi_x_m > zone_lo_x_m)) throw input_error("settlement.zone_hi_x_m - zone_lo_x_m", zone_hi_x_m - zone_lo_x_m, "> 0");
     check::positive("settlement.time_to_full_s", time_to_full_s);
     check::non_negative("settlement.start_s", start_s);
+    check::positive("settlement.grain_radius_m", grain_radius_m);
     // sample the profile across and beyond its zone
     const double span = zone_hi_x_m - zone_lo_x_m;
     for (int k = -100; k <= 200; ++k) {
@@ -68,6 +70,11 @@ struct Settlement {
   /// \brief The box with its floor cut into floor_strips pieces across the zone, each sinking at
   /// the rate of W at its centre (a trapdoor of steps that follows the profile); walls fixed. Same
   /// signature as every movement's, so that Simulator::set_ground's face mask arrives as the mask.
+  /// Each step between two pieces is closed by a face hanging from the shallower piece (it moves
+  /// with it, normal toward the deeper one, as deep as the step becomes and a grain radius more): without it a grain on the deeper piece that slid under the shallower one would find
+  /// itself deep behind that piece's face and be thrown out. Its top edge stays half a grain
+  /// radius below the floor, so that a grain on the corner touches the corner once, not twice. The
+  /// side walls reach down as far as the floor sinks.
   std::vector<ContainerPart> container(const Vec3& lo, const Vec3& hi, unsigned mask = 0b011111) const {
     validate();
     const int strips = floor_strips;
@@ -75,26 +82,54 @@ struct Settlement {
     if (!(zone_lo_x_m > lo.x() && zone_hi_x_m < hi.x()))
       throw input_error("settlement zone", zone_lo_x_m, "inside the box's x range");
     std::vector<ContainerPart> out;
-    const auto w = walls::box(lo, hi, mask & ~(1u << walls::z_low));
-    for (const auto& part : w) out.push_back({part, Vec3::Zero(), "wall"});
+    const double width = (zone_hi_x_m - zone_lo_x_m) / strips;
+    double deepest = 0.0;
+    for (int k = 0; k < strips; ++k) deepest = std::max(deepest, profile_m(zone_lo_x_m + (k + 0.5) * width));
+    for (auto part : walls::box(lo, hi, mask & ~(1u << walls::z_low))) {
+      if (std::abs(part.normal.y()) > 0.5) {  // a side wall: down as far as the floor sinks
+        part.point_m.z() -= 0.5 * (deepest + grain_radius_m);
+        (std::abs(part.u_axis.z()) > 0.5 ? part.half_u_m : part.half_v_m) += 0.5 * (deepest + grain_radius_m);
+      }
+      out.push_back({part, Vec3::Zero(), "wall"});
+    }
     if (!(mask & (1u << walls::z_low))) return out;
+    // the floor's pieces along x, each with its final depth
+    struct Piece {
+      walls::Wall wall;
+      double depth_m;
+      std::string name;
+    };
+    std::vector<Piece> pieces;
     walls::Wall rest = walls::box(lo, hi, 1u << walls::z_low).front();
     auto cut = walls::split(rest, 0, zone_lo_x_m);
-    out.push_back({cut[0], Vec3::Zero(), "floor (outside the zone)"});
+    pieces.push_back({cut[0], 0.0, "floor (outside the zone)"});
     rest = cut[1];
-    const double width = (zone_hi_x_m - zone_lo_x_m) / strips;
     for (int k = 0; k < strips; ++k) {
       const double x1 = zone_lo_x_m + (k + 1) * width, xc = x1 - 0.5 * width;
-      const Vec3 v(0.0, 0.0, -profile_m(xc) / time_to_full_s);
       if (k + 1 < strips) {
         cut = walls::split(rest, 0, x1);
-        out.push_back({cut[0], v, "floor strip " + std::to_string(k)});
+        pieces.push_back({cut[0], profile_m(xc), "floor strip " + std::to_string(k)});
         rest = cut[1];
       } else {
         cut = walls::split(rest, 0, zone_hi_x_m);
-        out.push_back({cut[0], v, "floor strip " + std::to_string(k)});
-        out.push_back({cut[1], Vec3::Zero(), "floor (outside the zone)"});
+        pieces.push_back({cut[0], profile_m(xc), "floor strip " + std::to_string(k)});
+        pieces.push_back({cut[1], 0.0, "floor (outside the zone)"});
       }
+    }
+    const auto velocity = [&](const Piece& p) { return Vec3(0.0, 0.0, -p.depth_m / time_to_full_s); };
+    for (const auto& p : pieces) out.push_back({p.wall, velocity(p), p.name});
+    const double half_y = 0.5 * (hi.y() - lo.y()), mid_y = 0.5 * (hi.y() + lo.y());
+    for (std::size_t k = 0; k + 1 < pieces.size(); ++k) {
+      const Piece &a = pieces[k], &b = pieces[k + 1];
+      const double step = std::abs(b.depth_m - a.depth_m);
+      if (step == 0.0) continue;
+      const Piece& shallow = a.depth_m < b.depth_m ? a : b;
+      const double x = a.wall.point_m.x() + a.wall.half_u_m * std::abs(a.wall.u_axis.x()) + a.wall.half_v_m * std::abs(a.wall.v_axis.x());
+      const double top = lo.z() - 0.5 * grain_radius_m, depth = step + grain_radius_m;
+      auto face = walls::Wall::rectangle(Vec3(x, mid_y, top - 0.5 * depth), Vec3(a.depth_m < b.depth_m ? 1.0 : -1.0, 0.0, 0.0),
+                                         Vec3::UnitY(), half_y, 0.5 * depth);
+      face.reach_behind_m = 0.0;  // it holds the grains over the deeper piece; those over the shallower one are behind it
+      out.push_back({face, velocity(shallow), "step face at x " + std::to_string(x)});
     }
     return out;
   }
