@@ -60,7 +60,7 @@ add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide
 # resumed from a checkpoint taken after the bonds are made, the run ends where it would have
 add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>
-                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end_total.csv
                  --width 0.15 --d-min 0.02 --d-max 0.024 --uplift 0.02 --checkpoint-every 0.07)
 
 # what a scene does not need is left out of its binary: the settle scene includes pipedem.hpp whole

@@ -9,7 +9,8 @@
 //
 //   geohazards [--hazard uplift|settlement25|settlement50|landslide] [--width 0.15] [--d-min 0.012]
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
-//              [--bond-strength 10000] [--dt-fraction 0.2] [--beam-every 0] [--packing FILE]
+//              [--bond-strength 10000] [--dt-fraction 0.2] [--settle 0.2] [--hold S]
+//              [--deposition-friction 35] [--beam-every 0] [--packing FILE]
 //              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
 //              [--checkpoint-every S] [--resume CHECKPOINT]
 //
@@ -34,6 +35,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -52,6 +55,10 @@ using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotat
 struct Options {
   double width_m = 0.15, d_min_m = 0.012, d_max_m = 0.018, uplift_m = 0.1, speed_mps = 0.5, bond_strength_pa = 1.0e4;
   double dt_fraction = 0.2;
+  double settle_s = 0.2;  ///< time before the hazard starts [s]: the pipe's contacts settle, then (at half) the bonds form
+  double hold_s = 0.0;    ///< time the run goes on after the ground stops [s]; unless given, 0.1 s for a settlement, 0 otherwise
+  bool hold_given = false;
+  double deposition_friction_deg = 35.0;  ///< grain friction while the packing is poured [deg] (rolling resistance off below 35)
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/geohazards", hazard = "uplift";
   examples::CheckpointOptions checkpoints;
@@ -98,6 +105,8 @@ dem::Packing build_packing(const Options& o) {
   soil.integrator.coefficient = 0.7;
   soil.law.young_modulus_pa /= 25.0;
   soil.wall_law->young_modulus_pa /= 25.0;
+  soil.law.friction_angle_deg = o.deposition_friction_deg;
+  if (o.deposition_friction_deg < phi_micro) soil.rolling = {};
   const double height = ground_height(o);
   const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, height);
   const double cloud_fraction = 0.33, settled_fraction = 0.6;
@@ -138,20 +147,36 @@ double gauged(const beam::ProfilePoint& q, bool slide) { return slide ? q.spring
 struct GaugePeaks {
   double tension = 0, tension_x = 0, compression = 0, compression_x = 0;
 };
-GaugePeaks gauged_peaks(const Pipe& pipe, bool slide) {
+GaugePeaks gauged_peaks(const std::vector<beam::ProfilePoint>& profile, bool slide) {
   GaugePeaks c;
-  for (const auto& q : beam::pipe_profile(pipe)) {
+  for (const auto& q : profile) {
     if (gauged(q, slide) > c.tension) c.tension = gauged(q, slide), c.tension_x = q.x_m;
     if (gauged(q, slide) < c.compression) c.compression = gauged(q, slide), c.compression_x = q.x_m;
   }
   return c;
 }
 /// The gauged strain nearest to x along the pipe.
-double gauged_at(const Pipe& pipe, double x, bool slide) {
+double gauged_at(const std::vector<beam::ProfilePoint>& profile, double x, bool slide) {
   double best = 1e300, e = 0;
-  for (const auto& q : beam::pipe_profile(pipe))
+  for (const auto& q : profile)
     if (std::abs(q.x_m - x) < best) best = std::abs(q.x_m - x), e = gauged(q, slide);
   return e;
+}
+
+/// A profile that beam::write_profile wrote (its sections in order); empty if there is no such file.
+std::vector<beam::ProfilePoint> read_profile(const std::filesystem::path& path) {
+  std::vector<beam::ProfilePoint> out;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return out;  // the header
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    if (v.size() != 14) throw input_error(path.string() + " columns", static_cast<double>(v.size()), "14, as beam::write_profile writes");
+    out.push_back({static_cast<std::size_t>(v[1]), 0.0, v[2], Vec3(v[3], v[4], v[5]), v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13]});
+  }
+  return out;
 }
 
 /// What a run gives: the exit code and the key numbers at the full movement.
@@ -183,6 +208,21 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
 
   const std::string g = slide ? "springline_minus_y" : "crown";  // the gauged surface
+  // The gauges read what changed since the hazard began (paper 003 buries the pipe, then connects
+  // its gauges and moves the ground; its strains start from zero): the pipe's strains less those of
+  // its last observed state before the start, the buried pipe at rest under its soil. A run resumed
+  // past the start has no such state and reads the whole strains (it says so).
+  std::vector<beam::ProfilePoint> start;
+  const bool resumed_past_start = sim.time_s() > settle_s;
+  if (resumed_past_start) {  // the first run's state at the start, beside its checkpoint (10 digits)
+    const auto path = std::filesystem::path(o.checkpoints.resume).parent_path() / "profile_start.csv";
+    start = read_profile(path);
+    if (start.empty()) std::printf("note: resumed after the hazard began without %s: the strains are not changes since its start\n", path.c_str());
+  }
+  auto gauges = [&](const auto& pipe) {
+    auto now = beam::pipe_profile(pipe);
+    return start.empty() ? now : beam::profile_change(std::move(now), start);
+  };
   io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "ground_movement_m", g + "_tension", g + "_compression", "strain_s6", "strain_s8",
                                                   "pipe_contacts"});
   io::VtkSeries vtk(o.out, "geohazards");
@@ -199,13 +239,18 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
       bonded = true;
     }
-    const auto c = gauged_peaks(s.pipe(), slide);
+    if (s.time_s() <= settle_s && !resumed_past_start) {
+      start = beam::pipe_profile(s.pipe());
+      beam::write_profile(o.out + "/profile_start.csv", s.time_s(), start);
+    }
+    const auto now = gauges(s.pipe());
+    const auto c = gauged_peaks(now, slide);
     const double up = s.ground_amount_m();
-    series.add({s.time_s(), up, c.tension, c.compression, gauged_at(s.pipe(), 5 * gauge_spacing, slide), gauged_at(s.pipe(), 7 * gauge_spacing, slide),
+    series.add({s.time_s(), up, c.tension, c.compression, gauged_at(now, 5 * gauge_spacing, slide), gauged_at(now, 7 * gauge_spacing, slide),
                 static_cast<double>(s.pipe_contacts().touching())});
     // the pipe at a quarter, half and all of the movement
     if (profile <= 3 && up >= fractions[profile - 1] * amount_m - 1e-9) {
-      beam::write_pipe_profile(o.out + "/profile_" + std::to_string(25 * (1 << (profile - 1))) + "pct.csv", s.pipe());
+      beam::write_profile(o.out + "/profile_" + std::to_string(25 * (1 << (profile - 1))) + "pct.csv", s.time_s(), now);
       ++profile;
     }
     if (s.time_s() >= next_frame) {
@@ -216,7 +261,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     }
     checkpoints.observe(s);
   };
-  sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  sim.run_until(fault.duration_s() + o.hold_s + 1e-9, observe, every, true);
   if (checkpoints.save_if_stopped(sim)) {
     series.write();
     return {checkpoints.exit_code()};
@@ -224,10 +269,12 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   observe(sim);
   series.write();
   // the run ends within a step of the full movement, which the last observation may fall short of
-  if (profile == 3) beam::write_pipe_profile(o.out + "/profile_100pct.csv", sim.pipe());
-  beam::write_pipe_profile(o.out + "/profile_end.csv", sim.pipe());
+  const auto end = gauges(sim.pipe());
+  if (profile == 3) beam::write_profile(o.out + "/profile_100pct.csv", sim.time_s(), end);
+  beam::write_profile(o.out + "/profile_end.csv", sim.time_s(), end);
+  beam::write_pipe_profile(o.out + "/profile_end_total.csv", sim.pipe());  // with the strains of the burial
 
-  const auto c = gauged_peaks(sim.pipe(), slide);
+  const auto c = gauged_peaks(end, slide);
   auto rel = [](double a, double b) { return 100.0 * (a - b) / b; };
   // the measured peaks (paper 003; REFERENCES.md): uplift at S8 and S6, settlement without positions
   const bool uplift = o.hazard == "uplift";
@@ -240,16 +287,21 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     std::printf("%-40s %12.2f\n", "  at x, m", c.tension_x);
     std::printf("%-40s %12.3f %10s\n", "peak -y springline compression, %", 100 * c.compression, "-");
     std::printf("%-40s %12.2f\n", "  at x, m", c.compression_x);
-    std::printf("%-40s %12.3f\n", "-y springline strain at x 0.75 m, %", 100 * gauged_at(sim.pipe(), 0.75, slide));
+    std::printf("%-40s %12.3f\n", "-y springline strain at x 0.75 m, %", 100 * gauged_at(end, 0.75, slide));
     std::printf("(paper 003 gives no landslide strains in its text: compare with the ALA springs, soil_springs --paper 003)\n");
   } else {
     std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown tension, %", 100 * c.tension, paper_t, rel(100 * c.tension, paper_t));
     std::printf("%-40s %12.2f %10s\n", "  at x, m", c.tension_x, uplift ? "1.05" : "");
     std::printf("%-40s %12.3f %10.2f %8.1f\n", "peak crown compression, %", 100 * c.compression, paper_c, rel(100 * c.compression, paper_c));
     std::printf("%-40s %12.2f %10s\n", "  at x, m", c.compression_x, uplift ? "0.75" : "");
-    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * gauged_at(sim.pipe(), 0.75, slide), "");
-    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * gauged_at(sim.pipe(), 1.05, slide), "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S6 (x 0.75 m), %", 100 * gauged_at(end, 0.75, slide), "");
+    std::printf("%-40s %12.3f %10s\n", "crown strain at S8 (x 1.05 m), %", 100 * gauged_at(end, 1.05, slide), "");
     std::printf("(band at the reference resolution: %s within 30 %% of the measured)\n", uplift ? "peak tension" : "both peaks");
+  }
+  if (!start.empty()) {
+    const auto b = gauged_peaks(start, slide);
+    std::printf("(the gauges read changes since the hazard began; the buried pipe had %s strains from %.3f %% to %.3f %% before it)\n",
+                gauge.c_str(), 100 * b.compression, 100 * b.tension);
   }
   io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});
   if (uplift) measured.add({0.75, -0.39}), measured.add({1.05, 1.12});  // S6 and S8 at 100 mm
@@ -274,11 +326,11 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
                    " title 'paper 003, measured peaks at the full movement'\n");
   if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  RunResult result{0, c.tension, c.compression, gauged_at(sim.pipe(), 0.75, slide), gauged_at(sim.pipe(), 1.05, slide)};
+  RunResult result{0, c.tension, c.compression, gauged_at(end, 0.75, slide), gauged_at(end, 1.05, slide)};
   if (o.check && uplift) {
     // the direction: tension on the rising side near the fault, above the compression
     double t = 0;
-    for (const auto& q : beam::pipe_profile(sim.pipe()))
+    for (const auto& q : end)
       if (q.x_m > fault_x - 0.05 && q.x_m < fault_x + 0.25) t = std::max(t, q.crown_strain);
     if (!(t > 1.1 * -c.compression)) {
       std::fprintf(stderr, "check failed: crown tension %.3g near the fault on the rising side, compression %.3g\n", t, c.compression);
@@ -289,7 +341,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     // the direction (paper 003, sec. 5.3): the slide-facing side most compressed in the middle of
     // the zone, more than 10 % beyond its compression anywhere outside the zone
     double inside = 0, outside = 0;
-    for (const auto& q : beam::pipe_profile(sim.pipe())) {
+    for (const auto& q : end) {
       if (q.x_m > 0.6 && q.x_m < 0.9) inside = std::min(inside, gauged(q, true));
       if (q.x_m < 0.5 || q.x_m > 1.0) outside = std::min(outside, gauged(q, true));
     }
@@ -303,7 +355,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
 
 /// The hazard of the options on the packing.
 RunResult run_hazard(const Options& o, const dem::Packing& packing, std::chrono::steady_clock::time_point t0) {
-  const double settle_s = 0.1;  // the pipe's contacts settle, then the bonds form
+  const double settle_s = o.settle_s;
   if (o.hazard == "uplift")
     return run(o, packing, ground::VerticalDislocation{fault_x, ground::Ramp{o.speed_mps, o.uplift_m, settle_s}}, o.uplift_m, settle_s, t0);
   if (o.hazard == "landslide") {
@@ -320,6 +372,7 @@ RunResult run_hazard(const Options& o, const dem::Packing& packing, std::chrono:
   const auto w = deep ? ground::FourierProfile::paper003_50mm(0.75) : ground::FourierProfile::paper003_25mm(0.75);
   ground::Settlement sink{w, 0.5, 1.0, (deep ? 0.05 : 0.025) / o.speed_mps};
   sink.start_s = settle_s;
+  sink.grain_radius_m = 0.5 * o.d_max_m;  // the largest grain: the step faces and side walls reach a grain past the settlement
   return run(o, packing, sink, deep ? 0.04925 : 0.02487, settle_s, t0);
 }
 
@@ -346,12 +399,15 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
+      else if (key == "--settle") o.settle_s = args.number();
+      else if (key == "--hold") o.hold_s = args.number(), o.hold_given = true;
+      else if (key == "--deposition-friction") o.deposition_friction_deg = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
-                                         "--beam-every, --packing, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
+                                         "--settle, --hold, --deposition-friction, --beam-every, --packing, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50" && o.hazard != "landslide")
       throw input_error("--hazard", o.hazard, "uplift, settlement25, settlement50 or landslide");
@@ -359,6 +415,10 @@ int main(int argc, char** argv) {
     check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
     check::non_negative("--bond-strength", o.bond_strength_pa);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::in_range("--settle", o.settle_s, 0.0, 10.0, "[0, 10] s");
+    // the soil follows a sinking floor by its weight alone: a settlement's run goes on until it has come down
+    if (!o.hold_given) o.hold_s = o.hazard.rfind("settlement", 0) == 0 ? 0.1 : 0.0;
+    check::in_range("--hold", o.hold_s, 0.0, 10.0, "[0, 10] s");
     if (!(o.d_max_m >= o.d_min_m && o.d_min_m > 0.002)) throw input_error("--d-min, --d-max", o.d_min_m, "0.002 < d_min <= d_max");
     // the landslide's side walls carry the zone's grains across: the paper's full width by default,
     // so that the wall behind the pipe stops more than two grains short of it
@@ -378,6 +438,7 @@ int main(int argc, char** argv) {
                 "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); %s\n",
                 o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
                 pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, movement);
+    std::printf("%.2f s of settling before the ground moves (bonds at half of it), %.2f s after it stops\n", o.settle_s, o.hold_s);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto r = run_hazard(o, packing, t0);
