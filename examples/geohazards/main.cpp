@@ -210,9 +210,12 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   const std::string g = slide ? "springline_minus_y" : "crown";  // the gauged surface
   // The gauges read what changed since the hazard began (paper 003 buries the pipe, then connects
   // its gauges and moves the ground; its strains start from zero): the pipe's strains less those of
-  // its last observed state before the start, the buried pipe at rest under its soil. A run resumed
-  // past the start has no such state and reads the whole strains (it says so).
+  // its last observed state before the start, the buried pipe at rest under its soil (written to
+  // profile_start.csv at the first observation after it). A run resumed past the start reads that
+  // file from beside its checkpoint, or without it reads the whole strains (it says so).
   std::vector<beam::ProfilePoint> start;
+  double start_time_s = 0.0;
+  bool start_written = false;
   const bool resumed_past_start = sim.time_s() > settle_s;
   if (resumed_past_start) {  // the first run's state at the start, beside its checkpoint (10 digits)
     const auto path = std::filesystem::path(o.checkpoints.resume).parent_path() / "profile_start.csv";
@@ -241,7 +244,10 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     }
     if (s.time_s() <= settle_s && !resumed_past_start) {
       start = beam::pipe_profile(s.pipe());
-      beam::write_profile(o.out + "/profile_start.csv", s.time_s(), start);
+      start_time_s = s.time_s();
+    } else if (!start_written && !resumed_past_start) {
+      beam::write_profile(o.out + "/profile_start.csv", start_time_s, start);
+      start_written = true;
     }
     const auto now = gauges(s.pipe());
     const auto c = gauged_peaks(now, slide);
@@ -416,6 +422,7 @@ int main(int argc, char** argv) {
     check::non_negative("--bond-strength", o.bond_strength_pa);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::in_range("--settle", o.settle_s, 0.0, 10.0, "[0, 10] s");
+    check::in_range("--deposition-friction", o.deposition_friction_deg, 0.0, 89.0, "[0, 89] deg");
     // the soil follows a sinking floor by its weight alone: a settlement's run goes on until it has come down
     if (!o.hold_given) o.hold_s = o.hazard.rfind("settlement", 0) == 0 ? 0.1 : 0.0;
     check::in_range("--hold", o.hold_s, 0.0, 10.0, "[0, 10] s");

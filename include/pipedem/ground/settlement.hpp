@@ -71,10 +71,11 @@ struct Settlement {
   /// the rate of W at its centre (a trapdoor of steps that follows the profile); walls fixed. Same
   /// signature as every movement's, so that Simulator::set_ground's face mask arrives as the mask.
   /// Each step between two pieces is closed by a face hanging from the shallower piece (it moves
-  /// with it, normal toward the deeper one, as deep as the step becomes and a grain radius more): without it a grain on the deeper piece that slid under the shallower one would find
-  /// itself deep behind that piece's face and be thrown out. Its top edge stays half a grain
-  /// radius below the floor, so that a grain on the corner touches the corner once, not twice. The
-  /// side walls reach down as far as the floor sinks.
+  /// with it, normal toward the deeper one, as deep as the step becomes and a grain radius more):
+  /// without it a grain on the deeper piece that slid under the shallower one would find itself
+  /// deep behind that piece's face and be thrown out. Its top edge stays half a grain radius below
+  /// the floor, so that a grain on the corner touches the corner once, not twice. The side walls
+  /// reach down as far as the floor sinks.
   std::vector<ContainerPart> container(const Vec3& lo, const Vec3& hi, unsigned mask = 0b011111) const {
     validate();
     const int strips = floor_strips;
