@@ -209,7 +209,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
 
   const std::string g = slide ? "springline_minus_y" : "crown";  // the gauged surface
   // The gauges read what changed since the hazard began (paper 003 buries the pipe, then connects
-  // its gauges and moves the ground; its strains start from zero): the pipe's strains less those of
+  // its gauges and moves the ground; that they were zeroed then is our assumption): the strains less those of
   // its last observed state before the start, the buried pipe at rest under its soil (written to
   // profile_start.csv at the first observation after it). A run resumed past the start reads that
   // file from beside its checkpoint, or without it reads the whole strains (it says so).
