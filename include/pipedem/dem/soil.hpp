@@ -408,36 +408,42 @@ class Soil {
   /// smallest index wins a tie, so `worst` does not depend on the thread count).
   double current_time_step_limit_s(index_t* worst = nullptr) const {
     const auto n = static_cast<std::int64_t>(particles.size());
-    std::vector<double> limit(static_cast<std::size_t>(n));
+    double best = std::numeric_limits<double>::infinity();
+    index_t best_i = invalid_index;
 #pragma omp parallel
     {
-      std::vector<integrate::ContactModes> modes;
-#pragma omp for schedule(static)
+      double mine = std::numeric_limits<double>::infinity();
+      index_t mine_i = invalid_index;
+#pragma omp for schedule(static) nowait
       for (std::int64_t k = 0; k < n; ++k) {
         const auto i = static_cast<index_t>(k);
-        modes.clear();
+        integrate::ModeSums sums(particles.mass_kg[i], particles.inertia_kgm2[i], particles.radius_m[i]);
         for (std::uint32_t e = pp_.gather_offsets[i]; e < pp_.gather_offsets[i + 1]; ++e) {
           const auto& p = pp_.pairs[pp_.gather_entries[e] >> 1];
           const index_t other = p.i == i ? p.j : p.i;
           const double ov = overlap_of(p);
-          if (ov <= 0.0) continue;
-          modes.push_back(modes_of(law, i, particles.radius_m[other], inv_mass_[other],
-                                   1.0 / particles.inertia_kgm2[other], ov));
+          if (ov > 0.0) sums.add(modes_of(law, i, particles.radius_m[other], inv_mass_[other], 1.0 / particles.inertia_kgm2[other], ov));
         }
         for (std::uint32_t e = wp_.gather_offsets[i]; e < wp_.gather_offsets[i + 1]; ++e) {
           const auto& p = wp_.pairs[wp_.gather_entries[e] >> 1];
           const double ov = walls[p.j].touch(particles.position_m.col(i), particles.radius_m[i]).overlap_m;
-          if (ov <= 0.0) continue;
-          modes.push_back(modes_of(*wall_law, i, std::numeric_limits<double>::infinity(), 0.0, 0.0, ov));
+          if (ov > 0.0) sums.add(modes_of(*wall_law, i, std::numeric_limits<double>::infinity(), 0.0, 0.0, ov));
         }
-        limit[static_cast<std::size_t>(k)] = integrate::particle_limits(particles.mass_kg[i], particles.inertia_kgm2[i],
-                                                                        particles.radius_m[i], modes).min();
+        const double limit = sums.limits().min();
+        if (limit < mine || mine_i == invalid_index) {  // strictly smaller: the first index of a tie
+          mine = limit;
+          mine_i = i;
+        }
+      }
+#pragma omp critical(pipedem_time_step_limit)
+      if (mine_i != invalid_index && (best_i == invalid_index || mine < best || (mine == best && mine_i < best_i))) {
+        best = mine;
+        best_i = mine_i;
       }
     }
-    const auto it = std::min_element(limit.begin(), limit.end());
-    if (it == limit.end()) return std::numeric_limits<double>::infinity();
-    if (worst) *worst = static_cast<index_t>(it - limit.begin());
-    return *it;
+    if (best_i == invalid_index) return std::numeric_limits<double>::infinity();
+    if (worst) *worst = best_i;
+    return best;
   }
 
  private:

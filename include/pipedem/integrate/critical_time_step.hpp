@@ -42,23 +42,35 @@ inline double damped_limit(double k_times_a, double c_times_a) {
 /// contact with a wall (a_j = 0: omega^2 = k/m) and for a pair (equal masses: omega^2 = 2k/m = k/m*),
 /// and for n equal contacts of equal particles gives sqrt(2) sqrt(m / sum k), paper 004 eq. 12.
 /// The tangential mode moves the contact point through translation and rotation: a = 1/m + r^2/I
-/// (3.5/m for a solid sphere). The rolling mode moves the spin: a = 1/I.
-inline ModeLimits particle_limits(double m, double inertia, double r, std::span<const ContactModes> contacts) {
-  const double an = 1.0 / m, at = 1.0 / m + r * r / inertia, ar = 1.0 / inertia;
-  double kn = 0, cn = 0, kt = 0, ct = 0, kr = 0, cr = 0;
-  for (const auto& c : contacts) {
-    const double wn = an + std::sqrt(an * c.inv_mass_other);
+/// (3.5/m for a solid sphere). The rolling mode moves the spin: a = 1/I. Contacts are added one
+/// at a time, so a caller needs no list of them.
+class ModeSums {
+ public:
+  ModeSums(double m, double inertia, double r) : an_(1.0 / m), at_(1.0 / m + r * r / inertia), ar_(1.0 / inertia) {}
+  void add(const ContactModes& c) {
+    const double wn = an_ + std::sqrt(an_ * c.inv_mass_other);
     const double at_other = c.inv_mass_other + c.radius_other * c.radius_other * c.inv_inertia_other;
-    const double wt = at + std::sqrt(at * at_other);
-    const double wr = ar + std::sqrt(ar * c.inv_inertia_other);
-    kn += c.kn * wn;
-    cn += c.cn * wn;
-    kt += c.kt * wt;
-    ct += c.ct * wt;
-    kr += c.kr * wr;
-    cr += c.cr * wr;
+    const double wt = at_ + std::sqrt(at_ * at_other);
+    const double wr = ar_ + std::sqrt(ar_ * c.inv_inertia_other);
+    kn_ += c.kn * wn;
+    cn_ += c.cn * wn;
+    kt_ += c.kt * wt;
+    ct_ += c.ct * wt;
+    kr_ += c.kr * wr;
+    cr_ += c.cr * wr;
   }
-  return {damped_limit(kn, cn), damped_limit(kt, ct), damped_limit(kr, cr)};
+  ModeLimits limits() const { return {damped_limit(kn_, cn_), damped_limit(kt_, ct_), damped_limit(kr_, cr_)}; }
+
+ private:
+  double an_, at_, ar_;
+  double kn_ = 0, cn_ = 0, kt_ = 0, ct_ = 0, kr_ = 0, cr_ = 0;
+};
+
+/// particle_limits over a list of contacts.
+inline ModeLimits particle_limits(double m, double inertia, double r, std::span<const ContactModes> contacts) {
+  ModeSums s(m, inertia, r);
+  for (const auto& c : contacts) s.add(c);
+  return s.limits();
 }
 
 }  // namespace pipedem::integrate
