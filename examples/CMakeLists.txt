@@ -18,7 +18,7 @@ add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15
 # resumed from a checkpoint taken after the friction is switched on, the run ends where it would have
 add_test(NAME example_fault_types_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:fault_types>
-                 ${CMAKE_CURRENT_BINARY_DIR}/fault_types/resume_test checkpoint.bin profile_dem.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/fault_types/resume_test checkpoint.bin profile_dem.csv,fault_types.csv,node_force_displacement.csv,fault_types.pvd,pipe.pvd
                  --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3 --checkpoint-every 0.1)
 
 add_executable(reverse_fault reverse_fault/main.cpp)
@@ -60,7 +60,7 @@ add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide
 # resumed from a checkpoint taken after the bonds are made, the run ends where it would have
 add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>
-                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end_total.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end_total.csv,profile_end.csv,geohazards.csv,geohazards.pvd,pipe.pvd
                  --width 0.15 --d-min 0.02 --d-max 0.024 --uplift 0.02 --checkpoint-every 0.07)
 
 # what a scene does not need is left out of its binary: the settle scene includes pipedem.hpp whole

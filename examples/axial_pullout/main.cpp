@@ -15,8 +15,9 @@
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
 // SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
-// 128 + the signal); --resume continues from it with the same options and --packing (the series,
-// the curve and its peak in the resumed run start at the checkpoint: give it another --out).
+// 128 + the signal); --resume continues from it with the same options and --packing (the
+// checkpoint holds the observer's series, peaks and frame list too: the outputs are those of a run
+// never stopped, in this --out or another).
 //
 // --check-error pulls again on the same packing at half the step with the pipe stepped every DEM
 // step and prints the key numbers' relative differences (this run's error estimate for its
@@ -40,6 +41,7 @@
 
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
+#include "../common/frames.hpp"
 
 
 namespace {
@@ -269,11 +271,11 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");
 
   io::CsvTable series(o.out + "/pullout.csv", {"time_s", "pipe_displacement_m", "axial_force_n", "normalized_axial_force", "pipe_contacts", "soil_mean_axial_velocity_mps"});
-  io::VtkSeries vtk(o.out, "axial_pullout");
-  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-  double peak = 0, peak_at = 0, next_frame = 0.1 * std::ceil(sim.time_s() / 0.1 - 1e-9);
+  examples::Frames frames(o.out, "axial_pullout", "pipe", 0.1, sim.time_s());
+  double peak = 0, peak_at = 0;
   std::vector<std::array<double, 2>> curve;  // pipe displacement, F'_A
   std::array<double, 16> at_rest{}, at_peak{};
+  checkpoints.track(series, frames, peak, peak_at, curve, at_rest, at_peak);
   auto axial_force = [&](const Sim& s) {
     double f = 0;
     const auto& l = s.pipe_loads();
@@ -291,12 +293,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       peak = fa, peak_at = u;
       at_peak = radial_pressure(s, o);
     }
-    if (s.time_s() >= next_frame) {
-      vtk.write(s.soil.particles, s.time_s());
-      pipe_vtk.write(s.pipe(), s.time_s());
-      series.write();
-      next_frame += 0.1;
-    }
+    if (frames.observe(s)) series.write();
     checkpoints.observe(s);
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
@@ -307,6 +304,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
     stopped.exit_code = checkpoints.exit_code();
     return stopped;
   }
+  frames.last(sim);
   // post-peak: the mean over the last fifth of the pull
   double post = 0;
   int count = 0;

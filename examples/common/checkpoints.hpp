@@ -3,10 +3,15 @@
 // <out>/checkpoint.bin every S seconds of simulated time (replacing it), SIGINT or SIGTERM ends the
 // run at the end of a step with that checkpoint and the outputs so far written (exit code 128 + the
 // signal's number), and `--resume FILE` continues from such a checkpoint, the scene built from the
-// same options and packing (the state comes from the file).
+// same options and packing (the state comes from the file). The checkpoint also holds what the
+// program's observer keeps (its series so far, its peaks, its frames' list: track()), so a resumed
+// run writes the outputs an uninterrupted one writes, whichever --out it is given.
 #include <cstdio>
+#include <functional>
+#include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <pipedem/pipedem.hpp>
 
@@ -33,25 +38,35 @@ struct CheckpointOptions {
 };
 
 /// One run's checkpoints: made after the Simulator is set up (it loads the checkpoint asked for and
-/// installs the stop handlers), given every observed state, asked after run_until() whether a
-/// signal stopped the run.
+/// installs the stop handlers), told what the observer keeps (track), given every observed state,
+/// asked after run_until() whether a signal stopped the run.
 template <class Sim>
 class Checkpoints {
  public:
   /// `path`: where the checkpoints go (<out>/checkpoint.bin, or one per case of a program that runs several).
-  Checkpoints(Sim& sim, const CheckpointOptions& o, std::string path) : every_s_(o.every_s), path_(std::move(path)) {
+  Checkpoints(Sim& sim, const CheckpointOptions& o, std::string path) : every_s_(o.every_s), path_(std::move(path)), resume_(o.resume) {
     if (!o.resume.empty()) {
-      sim.load_checkpoint(o.resume);
-      std::printf("resumed from %s at step %zu, t = %.6g s (this run's series, frames and peaks start here)\n", o.resume.c_str(),
-                  sim.soil.step_count(), sim.time_s());
+      sim.load_checkpoint(o.resume, [&](pipedem::io::StateReader& r) { r(observer_); });
+      std::printf("resumed from %s at step %zu, t = %.6g s\n", o.resume.c_str(), sim.soil.step_count(), sim.time_s());
     }
     pipedem::io::install_stop_handlers();
     next_s_ = sim.time_s() + every_s_;
   }
+  /// \brief What the observer keeps from one state to the next (series, peaks, counters, frames):
+  /// written with every checkpoint, and read back here in a resumed run (call once, before the run,
+  /// with the objects initialised as a fresh run has them).
+  template <class... T>
+  void track(T&... state) {
+    write_ = [&state...](pipedem::io::StateWriter& w) { w(state...); };
+    if (resume_.empty()) return;
+    std::istringstream in(std::string(observer_.begin(), observer_.end()));
+    pipedem::io::StateReader r(in, resume_ + " (the observer's part)");
+    r(state...);
+  }
   /// A checkpoint once the interval has passed (call from the run's observer).
   void observe(const Sim& s) {
     if (every_s_ > 0 && s.time_s() >= next_s_) {
-      s.save_checkpoint(path_);
+      save(s);
       next_s_ += every_s_;
     }
   }
@@ -60,7 +75,7 @@ class Checkpoints {
   /// returns exit_code()).
   bool save_if_stopped(const Sim& s) const {
     if (!s.stopped()) return false;
-    s.save_checkpoint(path_);
+    save(s);
     std::printf("\nstopped by signal %d at step %zu, t = %.6g s; wrote %s (continue with --resume %s)\n", pipedem::io::stop_signal(),
                 s.soil.step_count(), s.time_s(), path_.c_str(), path_.c_str());
     return true;
@@ -68,8 +83,20 @@ class Checkpoints {
   static int exit_code() { return 128 + pipedem::io::stop_signal(); }
 
  private:
+  void save(const Sim& s) const {
+    std::ostringstream out;
+    if (write_) {
+      pipedem::io::StateWriter w(out);
+      write_(w);
+    }
+    const std::string bytes = out.str();
+    const std::vector<char> observer(bytes.begin(), bytes.end());
+    s.save_checkpoint(path_, [&](pipedem::io::StateWriter& w) { w(observer); });
+  }
   double every_s_, next_s_ = 0.0;
-  std::string path_;
+  std::string path_, resume_;
+  std::vector<char> observer_;  ///< a resumed run's observer state, as read, until track()
+  std::function<void(pipedem::io::StateWriter&)> write_;
 };
 
 /// Whether a run observed every `every` steps from its start has already observed a state at or

@@ -20,8 +20,8 @@
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time (each batch case
 // in its own folder); SIGINT or SIGTERM stops the run at the end of a step with that checkpoint and
 // the outputs so far (exit 128 + the signal); --resume continues one case from it with the same
-// options (the grains' start is the same every time; the series and frames of the resumed run
-// start at the checkpoint: give it another --out).
+// options (the grains' start is the same every time; the checkpoint holds the observer's series,
+// peaks and frame list too: the outputs are those of a run never stopped, in this --out or another).
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
@@ -37,6 +37,7 @@
 
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
+#include "../common/frames.hpp"
 
 namespace {
 using namespace pipedem;
@@ -140,12 +141,10 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(0.005 / sim.soil.dt_s()));
   io::CsvTable series(o.out + "/fault_types.csv", {"time_s", "offset_m", "kinetic_energy_j", "pipe_contacts", "max_moment_nm",
                                                    "min_moment_nm", "max_axial_force_n", "min_axial_force_n", "max_pipe_uplift_m"});
-  io::VtkSeries vtk(o.out, "fault_types");
+  examples::Frames frames(o.out, "fault_types", "pipe", o.vtk_every_s, sim.time_s());
   // force-displacement of the nodes at the fault and a quarter of the length to either side
   const auto mid = static_cast<index_t>(elements / 2), quarter = static_cast<index_t>(elements / 4);
   coupling::NodeHistory node_history(o.out + "/node_force_displacement.csv", {mid - quarter, mid, mid + quarter});
-  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-  double next_vtk = o.vtk_every_s * std::ceil(sim.time_s() / o.vtk_every_s - 1e-9);
   bool friction_on = false;
   auto switch_friction_on = [&] {
     sim.soil.law.friction_angle_deg = phi_deg;
@@ -160,7 +159,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   const double r_pipe = 0.5 * pipe_d;
   struct GroundState {
     double bulk_kgpm3 = 0, top_m = 0;
-    bool at_end = false;  ///< measured at the end (a run resumed after the settling)
+    bool at_end = false;  ///< measured at the end (the run never observed the fault's start)
   };
   auto measure_ground = [&](const auto& s) {
     double solid = 0, volume = 0;
@@ -173,10 +172,16 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
     }
     return GroundState{grain_density * solid / volume, dem::surface_height_m(s.soil.particles, 0.1 * length, 0.3 * length, lo.y(), hi.y())};
   };
-  std::optional<GroundState> ground;
+  GroundState ground;
+  bool measured = false;
+  // the friction switch is the law's, not the checkpoint's: a resumed run throws it again (above)
+  checkpoints.track(series, frames, node_history, ground, measured);
   auto observe = [&](const auto& s) {
     if (!friction_on && s.time_s() >= 0.5 * o.settle_s) switch_friction_on();
-    if (!ground && s.time_s() >= o.settle_s) ground = measure_ground(s);
+    if (!measured && s.time_s() >= o.settle_s) {
+      ground = measure_ground(s);
+      measured = true;
+    }
     const auto prof = beam::pipe_profile(s.pipe());
     double mmax = -1e300, mmin = 1e300, nmax = -1e300, nmin = 1e300, up = -1e300;
     for (const auto& q : prof) {
@@ -189,12 +194,9 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
     series.add({s.time_s(), s.ground_amount_m(), s.soil.particles.kinetic_energy_j(), static_cast<double>(s.pipe_contacts().touching()),
                 mmax, mmin, nmax, nmin, up});
     node_history.add(s);
-    if (s.time_s() >= next_vtk) {
-      vtk.write(s.soil.particles, s.time_s());
-      pipe_vtk.write(s.pipe(), s.time_s());
+    if (frames.observe(s)) {
       series.write();
       node_history.write();
-      next_vtk += o.vtk_every_s;
     }
     checkpoints.observe(s);
   };
@@ -211,15 +213,16 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
     stopped.exit_code = checkpoints.exit_code();
     return stopped;
   }
+  frames.last(sim);
   beam::write_pipe_profile(o.out + "/profile_dem.csv", sim.pipe());
   coupling::write_pipe_loads(o.out + "/pipe_loads.csv", sim);
 
   // the spring baseline of the same scene, on the ground measured as the fault started
-  if (!ground) {
+  if (!measured) {
     ground = measure_ground(sim);
-    ground->at_end = true;
+    ground.at_end = true;
   }
-  const double bulk = ground->bulk_kgpm3, top = ground->top_m;
+  const double bulk = ground.bulk_kgpm3, top = ground.top_m;
   std::size_t outside = 0;
   for (index_t i = 0; i < n; ++i) {
     const Vec3 x = sim.soil.particles.position_m.col(i);
@@ -228,7 +231,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   std::printf("grains outside the container at the end: %zu of %zu\n", outside, n);
   const double burial = top - pipe_z;
   std::printf("settled ground%s: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), surface at z = %.3f m, burial %.3f m\n",
-              ground->at_end ? " (measured at the end: the run resumed after the settling)" : " as the fault started", bulk,
+              ground.at_end ? " (measured at the end: the run never observed the settled state)" : " as the fault started", bulk,
               1.0 - bulk / grain_density, top, burial);
   auto springs = soil::Springs::ala({pipe_d, std::max(burial, 0.5 * pipe_d), bulk * 9.81, phi_deg});
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);

@@ -16,8 +16,9 @@
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
 // SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
-// 128 + the signal); --resume continues from it with the same options and --packing (the series,
-// frames and peaks of the resumed run start at the checkpoint: give it another --out).
+// 128 + the signal); --resume continues from it with the same options and --packing (the
+// checkpoint holds the observer's series, peaks and frame list too: the outputs are those of a run
+// never stopped, in this --out or another).
 //
 // Landslide: the side walls of the central 500 mm carry its grains 100 mm across the pipe (+y),
 // as paper 003's numerical models move the zone's soil; the ground is cut down to the landslide
@@ -44,6 +45,7 @@
 
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
+#include "../common/frames.hpp"
 
 namespace {
 using namespace pipedem;
@@ -163,22 +165,6 @@ double gauged_at(const std::vector<beam::ProfilePoint>& profile, double x, bool 
   return e;
 }
 
-/// A profile that beam::write_profile wrote (its sections in order); empty if there is no such file.
-std::vector<beam::ProfilePoint> read_profile(const std::filesystem::path& path) {
-  std::vector<beam::ProfilePoint> out;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) return out;  // the header
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
-    if (v.size() != 14) throw input_error(path.string() + " columns", static_cast<double>(v.size()), "14, as beam::write_profile writes");
-    out.push_back({static_cast<std::size_t>(v[1]), 0.0, v[2], Vec3(v[3], v[4], v[5]), v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13]});
-  }
-  return out;
-}
-
 /// What a run gives: the exit code and the key numbers at the full movement.
 struct RunResult {
   int exit_code = 0;
@@ -211,41 +197,30 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   // The gauges read what changed since the hazard began (paper 003 buries the pipe, then connects
   // its gauges and moves the ground; that they were zeroed then is our assumption): the strains less those of
   // its last observed state before the start, the buried pipe at rest under its soil (written to
-  // profile_start.csv at the first observation after it). A run resumed past the start reads that
-  // file from beside its checkpoint, or without it reads the whole strains (it says so).
+  // profile_start.csv at the first observation after it).
   std::vector<beam::ProfilePoint> start;
   double start_time_s = 0.0;
   bool start_written = false;
-  const bool resumed_past_start = sim.time_s() > settle_s;
-  if (resumed_past_start) {  // the first run's state at the start, beside its checkpoint (10 digits)
-    const auto path = std::filesystem::path(o.checkpoints.resume).parent_path() / "profile_start.csv";
-    start = read_profile(path);
-    if (start.empty()) std::printf("note: resumed after the hazard began without %s: the strains are not changes since its start\n", path.c_str());
-  }
   auto gauges = [&](const auto& pipe) {
     auto now = beam::pipe_profile(pipe);
     return start.empty() ? now : beam::profile_change(std::move(now), start);
   };
   io::CsvTable series(o.out + "/geohazards.csv", {"time_s", "ground_movement_m", g + "_tension", g + "_compression", "strain_s6", "strain_s8",
                                                   "pipe_contacts"});
-  io::VtkSeries vtk(o.out, "geohazards");
-  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
-  // a resumed run: the bonds made already (they are in the checkpoint), the profiles and frames
-  // passed written by the first run
-  bool bonded = examples::observed_since(sim, every, 0.5 * settle_s);
-  int profile = 1;
+  examples::Frames frames(o.out, "geohazards", "pipe", 0.05, sim.time_s());
+  bool bonded = false;
+  int profile = 1;  // the next of the profiles at a quarter, half and all of the movement
+  checkpoints.track(start, start_time_s, start_written, series, frames, bonded, profile);
   const double fractions[3] = {0.25, 0.5, 1.0};
-  while (profile <= 3 && sim.ground_amount_m() >= fractions[profile - 1] * amount_m - 1e-9) ++profile;
-  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9);
   auto observe = [&](const auto& s) {
     if (!bonded && s.time_s() >= 0.5 * settle_s) {
       sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
       bonded = true;
     }
-    if (s.time_s() <= settle_s && !resumed_past_start) {
+    if (s.time_s() <= settle_s) {
       start = beam::pipe_profile(s.pipe());
       start_time_s = s.time_s();
-    } else if (!start_written && !resumed_past_start) {
+    } else if (!start_written) {
       beam::write_profile(o.out + "/profile_start.csv", start_time_s, start);
       start_written = true;
     }
@@ -259,12 +234,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       beam::write_profile(o.out + "/profile_" + std::to_string(25 * (1 << (profile - 1))) + "pct.csv", s.time_s(), now);
       ++profile;
     }
-    if (s.time_s() >= next_frame) {
-      vtk.write(s.soil.particles, s.time_s());
-      pipe_vtk.write(s.pipe(), s.time_s());
-      series.write();
-      next_frame += 0.05;
-    }
+    if (frames.observe(s)) series.write();
     checkpoints.observe(s);
   };
   sim.run_until(fault.duration_s() + o.hold_s + 1e-9, observe, every, true);
@@ -274,8 +244,10 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   }
   observe(sim);
   series.write();
+  frames.last(sim);
   // the run ends within a step of the full movement, which the last observation may fall short of
   const auto end = gauges(sim.pipe());
+  if (start_written) beam::write_profile(o.out + "/profile_start.csv", start_time_s, start);  // also in a resumed run's --out
   if (profile == 3) beam::write_profile(o.out + "/profile_100pct.csv", sim.time_s(), end);
   beam::write_profile(o.out + "/profile_end.csv", sim.time_s(), end);
   beam::write_pipe_profile(o.out + "/profile_end_total.csv", sim.pipe());  // with the strains of the burial

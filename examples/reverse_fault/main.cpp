@@ -11,8 +11,8 @@
 // --checkpoint-every writes <out>/dip<dip>_checkpoint.bin every S seconds of simulated time; SIGINT
 // or SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
 // 128 + the signal); --resume continues one dip (--dip 61 or 45) from it with the same options and
-// --packing (the series and frames of the resumed run start at the checkpoint, and its table holds
-// the offsets still ahead at the checkpoint: give it another --out).
+// --packing (the checkpoint holds the observer's series, peaks and frame list too: the outputs are
+// those of a run never stopped, in this --out or another).
 //
 // --check-error runs the same packing again at half the step with the pipe every step and prints
 // the peak strains' differences (an estimate of the step's and the subcycling's error).
@@ -39,6 +39,7 @@
 
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
+#include "../common/frames.hpp"
 
 
 namespace {
@@ -171,41 +172,36 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/" + tag + "_checkpoint.bin");
   io::CsvTable series(o.out + "/" + tag + "_series.csv",
                       {"time_s", "offset_m", "min_strain", "max_strain", "min_axial_force_n", "pipe_contacts"});
-  io::VtkSeries vtk(o.out, tag);
-  io::PipeVtkSeries pipe_vtk(o.out, tag + "_pipe");
-  std::map<double, Peaks> out;
-  std::size_t next = 0;  // the next offset to reach (a resumed run: those passed are the first run's)
-  while (next < o.offsets_m.size() && sim.ground_amount_m() >= o.offsets_m[next] - 2.0 * sim.soil.dt_s() * fault.offset.velocity_mps) ++next;
-  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9);
+  examples::Frames frames(o.out, tag, tag + "_pipe", 0.05, sim.time_s());
+  std::vector<Peaks> reached;  // the peaks at each offset reached, in order
+  checkpoints.track(series, frames, reached);
   auto observe = [&](const Sim& s) {
     const auto p = strain_peaks(s.pipe());
     double n_min = 0;
     for (const auto& q : beam::pipe_profile(s.pipe())) n_min = std::min(n_min, q.axial_force_n);
     series.add({s.time_s(), s.ground_amount_m(), p.compression, p.tension, n_min, static_cast<double>(s.pipe_contacts().touching())});
-    if (s.time_s() >= next_frame) {
-      vtk.write(s.soil.particles, s.time_s());
-      pipe_vtk.write(s.pipe(), s.time_s());
-      series.write();
-      next_frame += 0.05;
-    }
+    if (frames.observe(s)) series.write();
     // within two steps' slip of the offset: the run ends within half a step of the ramp's end
-    while (next < o.offsets_m.size() && s.ground_amount_m() >= o.offsets_m[next] - 2.0 * s.soil.dt_s() * fault.offset.velocity_mps) {
-      out[o.offsets_m[next]] = p;
+    for (std::size_t next = reached.size();
+         next < o.offsets_m.size() && s.ground_amount_m() >= o.offsets_m[next] - 2.0 * s.soil.dt_s() * fault.offset.velocity_mps; ++next) {
+      reached.push_back(p);
       std::ostringstream name;
       name << o.out << "/profile_" << tag << "_offset" << static_cast<int>(std::lround(1000 * o.offsets_m[next])) << "mm.csv";
       beam::write_pipe_profile(name.str(), s.pipe());
-      ++next;
     }
     checkpoints.observe(s);
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  std::map<double, Peaks> out;
   if (checkpoints.save_if_stopped(sim)) {
     series.write();
     return {out, checkpoints.exit_code()};
   }
   observe(sim);
   series.write();
+  frames.last(sim);
+  for (std::size_t k = 0; k < reached.size(); ++k) out[o.offsets_m[k]] = reached[k];
   return {out};
 }
 

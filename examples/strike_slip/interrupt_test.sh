@@ -2,8 +2,9 @@
 # A run sent SIGINT writes its outputs and a checkpoint and exits with 130; resumed from the
 # checkpoint, it ends in the same state, bit for bit, as a run never interrupted (the key line's
 # strains at the full slip are compared as printed, to 6 significant digits, and the final pipe
-# profile file byte for byte). So does a run resumed from the checkpoint an uninterrupted run wrote
-# on its own (--checkpoint-every).
+# profile and the series, which hold the first run's rows and then the resumed run's, byte for
+# byte). So does a run resumed from the checkpoint an uninterrupted run wrote on its own
+# (--checkpoint-every).
 #   interrupt_test.sh <strike_slip executable> <work dir>
 set -euo pipefail
 exe=$1
@@ -13,11 +14,13 @@ mkdir -p "$work"
 scene=(--width 0.2 --height 0.14 --grain-d 0.02 --slip 0.01)
 "$exe" "${scene[@]}" --checkpoint-every 0.1 --out "$work/whole" > "$work/whole.log" 2>&1
 [ -s "$work/whole/checkpoint.bin" ] || { echo "no checkpoint written at the interval"; exit 1; }
-"$exe" "${scene[@]}" --packing "$work/whole/packing.txt" --out "$work/first" > "$work/first.log" 2>&1 &
+# built as the uninterrupted run was (a packing read back from its file renumbers the grains and
+# sums their contacts in another order: the same run to 10 digits, not to the bit)
+"$exe" "${scene[@]}" --out "$work/first" > "$work/first.log" 2>&1 &
 pid=$!
 # wait for the coupled run's progress line, then interrupt it part way
-for _ in $(seq 1 600); do
-  grep -q "ground" "$work/first.log" 2> /dev/null && break
+for _ in $(seq 1 2400); do  # the packing is built first
+  grep -q "elapsed" "$work/first.log" 2> /dev/null && break  # the coupled run's progress line
   sleep 0.05
 done
 sleep 1
@@ -35,6 +38,9 @@ grep "^resumed from" "$work/resumed.log"
 strains() { grep '^key:' "$1" | tr ' ' '\n' | grep -E '^(ratio|tension|compression)='; }
 diff <(strains "$work/whole.log") <(strains "$work/resumed.log") || { echo "the resumed run ended elsewhere"; exit 1; }
 cmp "$work/whole/profile.csv" "$work/resumed/profile.csv" || { echo "the final pipe profiles differ"; exit 1; }
+for f in strike_slip.csv node_force_displacement.csv; do  # the series: the first run's rows, then the resumed run's
+  cmp "$work/whole/$f" "$work/resumed/$f" || { echo "the resumed run's $f differs from the uninterrupted run's"; exit 1; }
+done
 "$exe" "${scene[@]}" --packing "$work/whole/packing.txt" --resume "$work/whole/checkpoint.bin" --out "$work/resumed2" > "$work/resumed2.log" 2>&1
 grep "^resumed from" "$work/resumed2.log"
 cmp "$work/whole/profile.csv" "$work/resumed2/profile.csv" || { echo "resumed from the periodic checkpoint, the profile differs"; exit 1; }

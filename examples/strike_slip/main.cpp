@@ -20,8 +20,8 @@
 // SIGINT or SIGTERM (Ctrl-C) stops the run at the end of a step: the outputs so far and
 // <out>/checkpoint.bin are written and the program exits with 128 + the signal's number.
 // --resume continues from such a checkpoint, with the same scene options and packing (the state
-// comes from the file); its time series start at the checkpoint, so give it another --out to keep
-// the first part's.
+// comes from the file, with the observer's series, peaks and frame list: the outputs are those of a
+// run never stopped, in this --out or another).
 //
 // --dt-fraction is the step as a fraction of the estimated stable limit; --beam-every the DEM steps
 // per pipe step (0, the default: chosen from the contact stiffness). bench/coupled_accuracy.sh
@@ -47,6 +47,7 @@
 
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
+#include "../common/frames.hpp"
 
 
 namespace {
@@ -229,16 +230,14 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       (void)s;
     }
   };
-  io::VtkSeries vtk(o.out, "strike_slip");
-  io::PipeVtkSeries pipe_vtk(o.out, "pipe");
+  examples::Frames frames(o.out, "strike_slip", "pipe", 0.05, sim.time_s());
   // force-displacement of the nodes beside the fault (paper 001 fig. 8)
   coupling::NodeHistory nodes(o.out + "/node_force_displacement.csv", {elements / 2 - 2, elements / 2 - 1, elements / 2 + 1, elements / 2 + 2});
   StrainPeaks peak, at_end, middle;  // over the run; at the full slip; at the full slip within L/4 of the fault
   std::vector<std::array<double, 2>> force_curve;  // slip, largest node force
   int profile = 1;  // the next quarter of the slip whose particle loads are written
-  while (profile <= 4 && sim.ground_amount_m() >= 0.25 * profile * o.slip_m) ++profile;
-  // from the current time: a resumed run goes on with the frames and checkpoints it would have had
-  double next_frame = 0.05 * std::ceil(sim.time_s() / 0.05 - 1e-9);
+  if (energy) checkpoints.track(series, frames, nodes, peak, at_end, middle, force_curve, profile, *energy);
+  else checkpoints.track(series, frames, nodes, peak, at_end, middle, force_curve, profile);
   auto observe = [&](const Sim& s) {
     const auto p = strain_peaks(s.pipe(), x_f, o.length_m);
     at_end = p;
@@ -255,15 +254,12 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
       ++profile;
     }
-    checkpoints.observe(s);
-    if (s.time_s() >= next_frame) {
-      vtk.write(s.soil.particles, s.time_s());
-      pipe_vtk.write(s.pipe(), s.time_s());
+    if (frames.observe(s)) {
       series.write();
       nodes.write();
       if (energy) energy->write();
-      next_frame += 0.05;
     }
+    checkpoints.observe(s);  // last: the checkpoint holds this observation's rows and frame
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
   sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
@@ -278,6 +274,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   observe(sim);
   series.write();
   nodes.write();
+  frames.last(sim);
   if constexpr (SoilT::tracks_energy) {
     energy->write();
     const auto e = sim.energy();

@@ -297,8 +297,11 @@ class Simulator {
   /// counters; the ground movement follows from the time) to `path`, under a temporary name renamed
   /// when complete. A scene built by the same code and given to load_checkpoint() continues the run
   /// bit for bit.
-  /// An observer may call it (it only reads), for checkpoints at chosen intervals.
-  void save_checkpoint(const std::filesystem::path& path) const {
+  /// An observer may call it (it only reads), for checkpoints at chosen intervals. `extra(writer)`
+  /// appends what else the run needs to go on as it would have (an observer's peaks, its series so
+  /// far), read back by the same callable given to load_checkpoint.
+  template <class Extra>
+  void save_checkpoint(const std::filesystem::path& path, Extra&& extra) const {
     if (!prepared_) throw input_error("checkpoint", path.string(), "a prepared simulator (call prepare() or step() first)");
     io::AtomicFile f(path);
     auto& o = f.stream();
@@ -307,12 +310,18 @@ class Simulator {
     std::string signature = checkpoint_signature();
     w(signature);
     const_cast<Simulator*>(this)->state(w);  // state() lists the members for both directions; the writer only reads them
+    extra(w);
     f.commit();
   }
+  void save_checkpoint(const std::filesystem::path& path) const {
+    save_checkpoint(path, [](io::StateWriter&) {});
+  }
   /// \brief Reads a checkpoint of save_checkpoint() into this simulator, which must be built from the
-  /// same scene (the same composed type; the laws and settings come from the code). Throws
-  /// input_error naming the file on a file of another type or a short or damaged file.
-  void load_checkpoint(const std::filesystem::path& path) {
+  /// same scene (the same composed type; the laws and settings come from the code), and then what
+  /// `extra(reader)` reads (the same list save_checkpoint's `extra` wrote). Throws input_error naming
+  /// the file on a file of another type or a short or damaged file.
+  template <class Extra>
+  void load_checkpoint(const std::filesystem::path& path, Extra&& extra) {
     if (!prepared_) prepare();
     std::ifstream in(path, std::ios::binary);
     if (!in) throw input_error("checkpoint", path.string(), "a readable file");
@@ -324,6 +333,10 @@ class Simulator {
     if (signature != checkpoint_signature())
       throw input_error("checkpoint", path.string(), "a checkpoint of the same Simulator type (it holds " + signature.substr(0, 120) + ")");
     state(r);
+    extra(r);
+  }
+  void load_checkpoint(const std::filesystem::path& path) {
+    load_checkpoint(path, [](io::StateReader&) {});
   }
 
  private:

@@ -45,6 +45,11 @@ class NodeHistory {
     }
   }
   void write() const { table_.write(); }
+  /// The rows so far, for a checkpoint (io::CsvTable::state).
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(table_);
+  }
 
  private:
   std::vector<index_t> nodes_;

@@ -3,11 +3,13 @@
 /// \brief A CSV table whose header names each column with its unit, rewritten atomically.
 #include <filesystem>
 #include <initializer_list>
+#include <type_traits>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "pipedem/io/atomic_file.hpp"
+#include "pipedem/io/state_archive.hpp"
 
 namespace pipedem::io {
 
@@ -47,6 +49,15 @@ class CsvTable {
     unwritten_ = true;
   }
   std::size_t rows() const { return rows_.size(); }
+  const std::vector<double>& row(std::size_t k) const { return rows_[k]; }
+
+  /// The rows so far, for a checkpoint: a resumed run's table holds the first run's rows and
+  /// writes them with its own, so its file is the one an uninterrupted run writes.
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(rows_);
+    if constexpr (std::is_same_v<Archive, StateReader>) unwritten_ = !rows_.empty();
+  }
 
   void write() const {
     AtomicFile f(path_);

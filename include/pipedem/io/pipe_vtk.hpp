@@ -10,12 +10,13 @@
 
 #include "pipedem/beam/pipe_profile.hpp"
 #include "pipedem/io/atomic_file.hpp"
+#include "pipedem/io/pvd.hpp"
 
 namespace pipedem::io {
 
-class PipeVtkSeries {
+class PipeVtkSeries : public PvdCollection {
  public:
-  PipeVtkSeries(std::filesystem::path directory, std::string stem) : dir_(std::move(directory)), stem_(std::move(stem)) {}
+  PipeVtkSeries(std::filesystem::path directory, std::string stem) : PvdCollection(std::move(directory), std::move(stem)) {}
 
   template <class P>
   void write(const P& pipe, double time_s) {
@@ -35,9 +36,9 @@ class PipeVtkSeries {
       node[k][invert] += pt.invert_strain;
       ++count[k];
     }
-    const std::string name = stem_ + "_" + std::to_string(frames_.size()) + ".vtu";
+    const std::string name = next_file();
     {
-      AtomicFile f(dir_ / name);
+      AtomicFile f(directory() / name);
       auto& o = f.stream();
       o.precision(9);
       o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -67,24 +68,8 @@ class PipeVtkSeries {
       o << "\n</DataArray>\n</Cells>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
       f.commit();
     }
-    frames_.push_back({name, time_s});
-    AtomicFile pvd(dir_ / (stem_ + ".pvd"));
-    auto& o = pvd.stream();
-    o.precision(12);
-    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    for (const auto& fr : frames_) o << "<DataSet timestep=\"" << fr.time_s << "\" file=\"" << fr.file << "\"/>\n";
-    o << "</Collection>\n</VTKFile>\n";
-    pvd.commit();
+    add(time_s);
   }
-
- private:
-  struct Frame {
-    std::string file;
-    double time_s;
-  };
-  std::filesystem::path dir_;
-  std::string stem_;
-  std::vector<Frame> frames_;
 };
 
 }  // namespace pipedem::io

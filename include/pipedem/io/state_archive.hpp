@@ -35,6 +35,11 @@ template <class T>
 struct is_std_array : std::false_type {};
 template <class E, std::size_t N>
 struct is_std_array<std::array<E, N>> : std::true_type {};
+/// A std::vector or std::string (stored with its size), not an Eigen type nor a std::array.
+template <class T>
+constexpr bool is_sized_list() {
+  return requires(T& t) { typename T::value_type; t.size(); t.data(); } && !is_eigen_dense<T>::value && !is_std_array<T>::value;
+}
 }  // namespace detail
 
 class StateWriter {
@@ -62,8 +67,8 @@ class StateWriter {
       const std::int64_t n = static_cast<std::int64_t>(v.size());
       raw(&n, sizeof n);
       using E = typename T::value_type;
-      if constexpr (requires(E& e) { e.state(*this); })
-        for (const auto& e : v) put(e);
+      if constexpr (requires(E& e) { e.state(*this); } || detail::is_sized_list<E>())
+        for (const auto& e : v) put(e);  // objects with a state, or lists (the rows of a table)
       else
         raw(v.data(), sizeof(E) * v.size());
     } else if constexpr (std::is_same_v<T, std::string>) {
@@ -111,6 +116,9 @@ class StateReader {
       if constexpr (requires(E& e) { e.state(*this); }) {
         // objects with a state of their own (pipe elements) are built by the scene: read into them
         if (static_cast<std::size_t>(n) != v.size()) fail("as many " + std::to_string(v.size()) + " objects as the scene has (it holds " + std::to_string(n) + ")");
+        for (auto& e : v) get(e);
+      } else if constexpr (detail::is_sized_list<E>()) {  // lists of lists: each as stored
+        v.resize(static_cast<std::size_t>(n));
         for (auto& e : v) get(e);
       } else {
         v.resize(static_cast<std::size_t>(n));

@@ -7,19 +7,20 @@
 
 #include "pipedem/dem/particle_set.hpp"
 #include "pipedem/io/atomic_file.hpp"
+#include "pipedem/io/pvd.hpp"
 
 namespace pipedem::io {
 
 /// \brief One .vtu per frame (points with radius, velocity, spin, |force|, id) and a .pvd listing
 /// the frames with their simulated times; both are written atomically.
-class VtkSeries {
+class VtkSeries : public PvdCollection {
  public:
-  VtkSeries(std::filesystem::path directory, std::string stem) : dir_(std::move(directory)), stem_(std::move(stem)) {}
+  VtkSeries(std::filesystem::path directory, std::string stem) : PvdCollection(std::move(directory), std::move(stem)) {}
 
   void write(const dem::ParticleSet& p, double time_s) {
-    const std::string name = stem_ + "_" + std::to_string(frames_.size()) + ".vtu";
+    const std::string name = next_file();
     {
-      AtomicFile f(dir_ / name);
+      AtomicFile f(directory() / name);
       auto& o = f.stream();
       o.precision(9);
       const auto n = p.size();
@@ -41,16 +42,8 @@ class VtkSeries {
       o << "\n</DataArray>\n</Cells>\n</Piece></UnstructuredGrid>\n</VTKFile>\n";
       f.commit();
     }
-    frames_.push_back({name, time_s});
-    AtomicFile pvd(dir_ / (stem_ + ".pvd"));
-    auto& o = pvd.stream();
-    o.precision(12);
-    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    for (const auto& fr : frames_) o << "<DataSet timestep=\"" << fr.time_s << "\" file=\"" << fr.file << "\"/>\n";
-    o << "</Collection>\n</VTKFile>\n";
-    pvd.commit();
+    add(time_s);
   }
-  std::size_t frames() const { return frames_.size(); }
 
  private:
   template <class F>
@@ -64,13 +57,6 @@ class VtkSeries {
     for (Eigen::Index i = 0; i < m.cols(); ++i) o << m(0, i) << ' ' << m(1, i) << ' ' << m(2, i) << ' ';
     o << "\n</DataArray>\n";
   }
-  struct Frame {
-    std::string file;
-    double time_s;
-  };
-  std::filesystem::path dir_;
-  std::string stem_;
-  std::vector<Frame> frames_;
 };
 
 }  // namespace pipedem::io
