@@ -29,7 +29,6 @@
 #include <utility>
 #include <vector>
 #include <filesystem>
-#include <optional>
 #include <random>
 #include <string>
 

@@ -49,7 +49,6 @@ class CsvTable {
     unwritten_ = true;
   }
   std::size_t rows() const { return rows_.size(); }
-  const std::vector<double>& row(std::size_t k) const { return rows_[k]; }
 
   /// The rows so far, for a checkpoint: a resumed run's table holds the first run's rows and
   /// writes them with its own, so its file is the one an uninterrupted run writes.
