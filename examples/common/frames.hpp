@@ -28,7 +28,6 @@ class Frames {
   void last(const Sim& s) {
     if (soil_.last_time_s() < s.time_s()) write(s);
   }
-  std::size_t frames() const { return soil_.frames(); }
 
   /// The frames so far and the next one's time, for checkpoints (Checkpoints::track).
   template <class Archive>
