@@ -20,8 +20,9 @@ struct VelocityVerlet {
  private:
   /// v += F/m h, w += T/I h for particle i.
   PIPEDEM_INLINE static void kick(dem::ParticleSet& p, Eigen::Index i, double h) {
-    p.velocity_mps.col(i) += (h / p.mass_kg[i]) * p.force_n.col(i);
-    p.spin_radps.col(i) += (h / p.inertia_kgm2[i]) * p.torque_nm.col(i);
+    const Eigen::Array2d kick = h / Eigen::Array2d(p.mass_kg[i], p.inertia_kgm2[i]);  // one packed division
+    p.velocity_mps.col(i) += kick[0] * p.force_n.col(i);
+    p.spin_radps.col(i) += kick[1] * p.torque_nm.col(i);
   }
 };
 
