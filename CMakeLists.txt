@@ -24,7 +24,8 @@ target_compile_features(pipedem INTERFACE cxx_std_20)
 target_link_libraries(pipedem INTERFACE Eigen3::Eigen nanoflann::nanoflann OpenMP::OpenMP_CXX)
 
 # For this machine only (AVX2 and FMA where it has them); the results are then not bitwise those of
-# a generic build, but still the same for any thread count. Consumers choose their own flags.
+# a generic build, but still the same for any thread count (test_fma checks it). Consumers choose
+# their own flags.
 if(PIPEDEM_NATIVE)
   # GCC 12 warns of an uninitialised variable inside its own avx512fintrin.h when Eigen uses
   # AVX-512 (a false positive; our -Werror would stop the build)
@@ -45,6 +46,10 @@ if(PIPEDEM_INSTALL)
     COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pipedemConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pipedemConfigVersion.cmake
     DESTINATION ${CMAKE_INSTALL_DATADIR}/pipedem/cmake)
+endif()
+
+if(PIPEDEM_BUILD_TESTS OR PIPEDEM_BUILD_BENCH)
+  include(cmake/PipedemFma.cmake)
 endif()
 
 if(PIPEDEM_BUILD_TESTS)

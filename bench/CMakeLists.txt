@@ -9,6 +9,12 @@ target_link_libraries(bench_pipe_contact_search PRIVATE pipedem::pipedem benchma
 
 add_executable(settle_peer settle_peer.cpp)
 target_link_libraries(settle_peer PRIVATE pipedem::pipedem pipedem_warnings)
+# the same scene built for x86-64-v3 (AVX2 and FMA), as a user who compiles for their machine
+if(PIPEDEM_FMA_FLAGS)
+  add_executable(settle_peer_fma settle_peer.cpp)
+  target_link_libraries(settle_peer_fma PRIVATE pipedem::pipedem pipedem_warnings)
+  target_compile_options(settle_peer_fma PRIVATE ${PIPEDEM_FMA_FLAGS})
+endif()
 
 add_executable(bench_leave_out leave_out.cpp)
 target_link_libraries(bench_leave_out PRIVATE pipedem::pipedem benchmark::benchmark pipedem_warnings)

@@ -2,7 +2,8 @@
 //   settle_peer --pts pts_N.txt --settle 10000 --steps 2000
 // Prints us/particle-step (timed steps only) and contacts/particle (particle-particle contacts at
 // the end), and state=<hash> of the final positions and velocities in id order, so that two builds
-// or thread counts can be checked for the same bits. Honours OMP_NUM_THREADS.
+// or thread counts can be checked for the same bits, and fma=1 when it was built with FMA (the
+// settle_peer_fma target). Honours OMP_NUM_THREADS.
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +16,12 @@
 #endif
 
 #include "../examples/settle/settle_scene.hpp"
+
+#if defined(__FMA__)
+constexpr int built_with_fma = 1;
+#else
+constexpr int built_with_fma = 0;
+#endif
 
 /// FNV-1a over the bytes of every particle's position and velocity, in the order of the ids.
 std::uint64_t state_hash(const pipedem::dem::ParticleSet& p) {
@@ -59,11 +66,11 @@ int main(int argc, char** argv) {
 #if defined(_OPENMP)
     threads = omp_get_max_threads();
 #endif
-    std::printf("PIPEDEM N=%zu threads=%d steps=%zu wall=%.3f s rebuilds_timed=%zu candidates/particle=%.2f wall_pairs=%zu us/particle-step=%.4f contacts/particle=%.3f state=%016llx\n",
+    std::printf("PIPEDEM N=%zu threads=%d steps=%zu wall=%.3f s rebuilds_timed=%zu candidates/particle=%.2f wall_pairs=%zu us/particle-step=%.4f contacts/particle=%.3f state=%016llx fma=%d\n",
                 soil.particles.size(), threads, timed, wall, soil.rebuild_count() - rebuilds,
                 static_cast<double>(soil.particle_contacts().size()) / static_cast<double>(soil.particles.size()), soil.wall_contacts().size(),
                 wall / static_cast<double>(timed) / static_cast<double>(soil.particles.size()) * 1e6,
-                settle::contacts_per_particle(soil), static_cast<unsigned long long>(state_hash(soil.particles)));
+                settle::contacts_per_particle(soil), static_cast<unsigned long long>(state_hash(soil.particles)), built_with_fma);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "settle_peer: %s\n", e.what());
     return 1;

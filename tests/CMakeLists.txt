@@ -23,6 +23,12 @@ endfunction()
 foreach(concern core contact integrate search walls dem beam ground soil coupling static io)
   pipedem_add_test(${concern})
 endforeach()
+# the soil's same bits for any thread count, built with FMA (not in the sanitizer pass: one more
+# binary to build there, and the sanitizers test memory, not rounding)
+if(PIPEDEM_FMA_FLAGS AND NOT PIPEDEM_SANITIZE)
+  pipedem_add_test(fma)
+  target_compile_options(test_fma PRIVATE ${PIPEDEM_FMA_FLAGS})
+endif()
 # the AFL++ corpus and crashing inputs that test_io replays (scripts/fuzz.sh adds to them)
 target_compile_definitions(test_io PRIVATE PIPEDEM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 

@@ -31,6 +31,9 @@ struct ContactList {
   std::vector<History> history;
   std::vector<std::uint32_t> gather_offsets;  ///< size n_particles + 1
   std::vector<std::uint32_t> gather_entries;
+  /// The largest |i - j| of a pair (a particle list's; a wall list's means nothing): no pair whose
+  /// smaller index lies further before some index than this reaches past it.
+  index_t largest_gap = 0;
 
   std::size_t size() const { return pairs.size(); }
 
@@ -84,6 +87,7 @@ struct ContactList {
       p.i = new_index[p.i];
       if (j_is_particle) p.j = new_index[p.j];
     }
+    measure_gap();
   }
 
   /// The state a checkpoint keeps: the pairs, their histories and the key order the next rebuild
@@ -91,6 +95,7 @@ struct ContactList {
   template <class Archive>
   void state(Archive& ar) {
     ar(pairs, keys, history, gather_offsets, gather_entries, by_key_);
+    measure_gap();
   }
 
  private:
@@ -109,7 +114,13 @@ struct ContactList {
         for (std::uint32_t m = k; m > start_[b] && less(out[m], out[m - 1]); --m) std::swap(out[m], out[m - 1]);
   }
 
+  void measure_gap() {
+    largest_gap = 0;
+    for (const auto& p : pairs) largest_gap = std::max(largest_gap, std::max(p.i, p.j) - std::min(p.i, p.j));
+  }
+
   void build_gather(std::size_t n, bool j_is_particle) {
+    measure_gap();
     gather_offsets.assign(n + 1, 0);
     for (const auto& p : pairs) {
       ++gather_offsets[p.i + 1];

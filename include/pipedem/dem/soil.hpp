@@ -739,20 +739,30 @@ class Soil {
     return out;
   }
 
+  /// Which pairs of a block a scattering thread takes (see compute_forces).
+  enum class Pass {
+    shared,  ///< only those it shares with a later thread's particles, into the pair arrays
+    own      ///< all of them, the shared ones' smaller-index part from the pair arrays
+  };
+
   /// \brief A block of particle-particle pairs [q0, q1): forces on i, torques on i and j, updated
   /// histories. Into the pair arrays for the gather, or (Scatter) added to the particles' sums at
   /// once, in pair order. Scattering, a pair whose larger index is `shared_from` or beyond is shared
-  /// with a later thread's particles: shared_pairs has computed it, and only its smaller-index part
-  /// is added here, in its place in the order. Three passes: the first finds which pairs touch (lists
-  /// without a branch), the second takes the square roots and reciprocals of their distances in a
-  /// loop of nothing else (the compiler keeps several in flight), the third computes only the
-  /// touching pairs, so none mispredicts on the mix.
+  /// with a later thread's particles: the shared pass computes it into the pair arrays, and the own
+  /// pass adds only its smaller-index part, in its place in the order. Three loops: the first finds
+  /// which pairs touch (lists without a branch), the second takes the square roots and reciprocals of
+  /// their distances in a loop of nothing else (the compiler keeps several in flight), the third
+  /// computes only the touching pairs, so none mispredicts on the mix. Not inlined, and the third loop
+  /// never asks which pass it is in: both passes run the one compiled kernel, so a shared pair is
+  /// rounded as it would be in a one-thread run, also where the compiler fuses products (FMA).
   template <bool Scatter>
-  void pair_block(std::size_t q0, std::size_t q1, [[maybe_unused]] index_t shared_from, double dt, double min_fn) {
-    constexpr std::uint32_t shared_bit = 1u << 31;
+  PIPEDEM_NOINLINE void pair_block(std::size_t q0, std::size_t q1, [[maybe_unused]] index_t shared_from,
+                                   [[maybe_unused]] Pass pass, double dt, double min_fn) {
+    constexpr std::uint32_t shared_bit = 1u << 31, from_arrays_bit = 1u << 30, index_bits = from_arrays_bit - 1;
     std::array<std::uint32_t, pair_block_size> touching, apart;
     std::array<double, pair_block_size> dist, inv_dist;
     std::size_t n_touching = 0, n_apart = 0;
+    [[maybe_unused]] const bool own = pass == Pass::own;
     for (std::size_t q = q0; q < q1; ++q) {
       const auto [i, j] = pp_.pairs[q];
       Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
@@ -761,13 +771,25 @@ class Soil {
       dist[n_touching] = d.squaredNorm();
       bool touches = dist[n_touching] < rs * rs;
       if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
-      bool shared = false;
-      if constexpr (Scatter) shared = std::max(i, j) >= shared_from;
-      touching[n_touching] = apart[n_apart] = static_cast<std::uint32_t>(q) | (shared ? shared_bit : 0u);
-      n_touching += touches || shared;
-      n_apart += !(touches || shared);
+      bool computed = touches, ended = !touches;
+      std::uint32_t entry = static_cast<std::uint32_t>(q);
+      if constexpr (Scatter) {
+        // own pass: every touching or shared pair (a shared one from the arrays); shared pass: only
+        // the shared ones (bools combined without a branch)
+        const bool shared = std::max(i, j) >= shared_from;
+        computed = (touches & (own | shared)) | (own & shared);
+        ended = !touches & (own != shared);
+        entry |= (shared ? shared_bit : 0u) | ((own & shared) ? from_arrays_bit : 0u);
+      }
+      touching[n_touching] = apart[n_apart] = entry;
+      n_touching += computed;
+      n_apart += ended;
     }
-    for (std::size_t k = 0; k < n_apart; ++k) pair_apart<Scatter>(apart[k]);
+    if (Scatter && own) {
+      for (std::size_t k = 0; k < n_apart; ++k) pair_apart<Scatter>(apart[k] & index_bits);
+    } else {
+      for (std::size_t k = 0; k < n_apart; ++k) pair_apart<false>(apart[k] & index_bits);
+    }
     {  // Eigen's packets: two or more square roots and divisions per instruction, correctly rounded as one by one
       const auto n = static_cast<Eigen::Index>(n_touching);
       Eigen::Map<Eigen::ArrayXd> r(dist.data(), n);
@@ -776,38 +798,34 @@ class Soil {
     }
     for (std::size_t k = 0; k < n_touching; ++k) {
       const std::uint32_t e = touching[k];
-      if constexpr (Scatter) {
-        if (e & shared_bit) {  // a shared pair (rare: it spans two threads' particles)
-          const auto q = static_cast<Eigen::Index>(e & ~shared_bit);
-          const auto [i, j] = pp_.pairs[static_cast<std::size_t>(q)];
+      const std::size_t q = e & index_bits;
+      if constexpr (!Scatter) {
+        pair_kernel<false>(q, dist[k], inv_dist[k], dt, min_fn);
+      } else {
+        const auto [i, j] = pp_.pairs[q];
+        const auto qi = static_cast<Eigen::Index>(q);
+        if (e & from_arrays_bit) {  // a shared pair (rare: it spans two threads' particles)
           if (i < j) {
-            particles.force_n.col(i) += pair_force_.col(q);
-            particles.torque_nm.col(i) += pair_torque_.col(2 * q);
+            particles.force_n.col(i) += pair_force_.col(qi);
+            particles.torque_nm.col(i) += pair_torque_.col(2 * qi);
           } else {
-            particles.force_n.col(j) -= pair_force_.col(q);
-            particles.torque_nm.col(j) += pair_torque_.col(2 * q + 1);
+            particles.force_n.col(j) -= pair_force_.col(qi);
+            particles.torque_nm.col(j) += pair_torque_.col(2 * qi + 1);
           }
           continue;
         }
+        const PairSums sum = pair_kernel<true>(q, dist[k], inv_dist[k], dt, min_fn);
+        if (e & shared_bit) {  // the shared pass
+          pair_force_.col(qi) = sum.force_on_i_n;
+          pair_torque_.col(2 * qi) = sum.torque_i_nm;
+          pair_torque_.col(2 * qi + 1) = sum.torque_j_nm;
+        } else {
+          particles.force_n.col(i) += sum.force_on_i_n;
+          particles.force_n.col(j) -= sum.force_on_i_n;
+          particles.torque_nm.col(i) += sum.torque_i_nm;
+          particles.torque_nm.col(j) += sum.torque_j_nm;
+        }
       }
-      pair_kernel<Scatter>(e, dist[k], inv_dist[k], dt, min_fn);
-    }
-  }
-
-  /// The pairs of [q0, q1) whose larger index is `shared_from` or beyond, into the pair arrays (the
-  /// first pass of a scattering step: see pair_block).
-  void shared_pairs(std::size_t q0, std::size_t q1, index_t shared_from, double dt, double min_fn) {
-    for (std::size_t q = q0; q < q1; ++q) {
-      const auto [i, j] = pp_.pairs[q];
-      if (std::max(i, j) < shared_from) continue;
-      Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
-      if constexpr (has_periodic) periodic.minimum_image(d);
-      const double rs = particles.radius_m[i] + particles.radius_m[j], dist_sq = d.squaredNorm();
-      bool touches = dist_sq < rs * rs;
-      if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
-      const double dist = std::sqrt(dist_sq);
-      if (touches) pair_kernel<false>(q, dist, 1.0 / dist, dt, min_fn);
-      else pair_apart<false>(q);
     }
   }
 
@@ -826,9 +844,15 @@ class Soil {
   }
   static constexpr std::size_t pair_block_size = 256;
 
-  /// One particle-particle pair that touches (or is bonded), its centres `dist` apart: see pair_block.
+  /// What a particle pair adds to its particles' sums.
+  struct PairSums {
+    Vec3 force_on_i_n, torque_i_nm, torque_j_nm;
+  };
+
+  /// One particle-particle pair that touches (or is bonded), its centres `dist` apart: returned
+  /// (Scatter), or into the pair arrays with its energy parts. See pair_block.
   template <bool Scatter>
-  PIPEDEM_INLINE void pair_kernel(std::size_t q, double dist, double inv_dist, double dt, double min_fn) {
+  PIPEDEM_INLINE PairSums pair_kernel(std::size_t q, double dist, double inv_dist, double dt, double min_fn) {
     const auto [i, j] = pp_.pairs[q];
     History& h = pp_.history[q];
     const auto qi = static_cast<Eigen::Index>(q);
@@ -843,21 +867,20 @@ class Soil {
     const contact::ContactPoint c{n, overlap, v, wi - wj, ri, rj, inv_mass_[i], inv_mass_[j]};
     const Response r = respond(law, c, h, dt, min_fn);
     const Vec3 nxt = n.cross(r.force.tangential_n);
-    Vec3 ti = -li * nxt, tj = -lj * nxt;
+    PairSums sum{r.force.force_on_i_n, -li * nxt, -lj * nxt};
     if constexpr (has_rolling) {
-      ti += r.rolling_moment_nm;
-      tj -= r.rolling_moment_nm;
+      sum.torque_i_nm += r.rolling_moment_nm;
+      sum.torque_j_nm -= r.rolling_moment_nm;
     }
-    if constexpr (Scatter) {
-      particles.force_n.col(i) += r.force.force_on_i_n;
-      particles.force_n.col(j) -= r.force.force_on_i_n;
-      particles.torque_nm.col(i) += ti;
-      particles.torque_nm.col(j) += tj;
-      return;
-    }
-    pair_force_.col(qi) = r.force.force_on_i_n;
-    pair_torque_.col(2 * qi) = ti;
-    pair_torque_.col(2 * qi + 1) = tj;
+    // a pair's sums go into its particles' sums at once, or through the pair arrays: rounded here,
+    // they are the same in both (an FMA would otherwise fuse the last products into the first)
+    round_here(sum.force_on_i_n);
+    round_here(sum.torque_i_nm);
+    round_here(sum.torque_j_nm);
+    if constexpr (Scatter) return sum;
+    pair_force_.col(qi) = sum.force_on_i_n;
+    pair_torque_.col(2 * qi) = sum.torque_i_nm;
+    pair_torque_.col(2 * qi + 1) = sum.torque_j_nm;
     if constexpr (tracks_energy) {
       auto& e = energy_.pairs;
       const Vec3 td = n.cross(r.force.dashpot_n), ts = n.cross(r.force.slider_n);  // the normal parts drop out
@@ -875,6 +898,7 @@ class Soil {
       e.released_j[qi] = r.force.released_j;
       e.rolling_released_j[qi] = r.rolling_released_j;
     }
+    return sum;
   }
 
   /// An energy-tracking contact that ends: nothing acts, nothing is stored; its shear springs'
@@ -975,7 +999,10 @@ class Soil {
         const auto lo = [](const contact::IndexPair& p) { return std::min(p.i, p.j); };
         const std::size_t q0 = first_pair(pp_, first, lo), q1 = first_pair(pp_, last, lo);
         if (threads > 1) {
-          shared_pairs(q0, q1, last, dt, min_fn);
+          // the shared pairs lie within the list's largest index gap of the range's end
+          const std::size_t tail = first_pair(pp_, last - std::min(last - first, pp_.largest_gap), lo);
+          for (std::size_t q = tail; q < q1; q += pair_block_size)
+            pair_block<true>(q, std::min(q1, q + pair_block_size), last, Pass::shared, dt, min_fn);
 #pragma omp barrier
         }
         for (index_t k = first; k < last; ++k) {
@@ -995,7 +1022,7 @@ class Soil {
           particles.torque_nm.col(i) = t;
         }
         for (std::size_t q = q0; q < q1; q += pair_block_size)
-          pair_block<true>(q, std::min(q1, q + pair_block_size), last, dt, min_fn);
+          pair_block<true>(q, std::min(q1, q + pair_block_size), last, Pass::own, dt, min_fn);
         const auto by_particle = [](const contact::IndexPair& p) { return p.i; };
         const std::size_t w1 = first_pair(wp_, last, by_particle);
         for (std::size_t q = first_pair(wp_, first, by_particle); q < w1; ++q) wall_kernel<true>(q, dt, min_fn_wall);
@@ -1010,7 +1037,7 @@ class Soil {
 #pragma omp for schedule(static) nowait
       for (std::int64_t b = 0; b < blocks; ++b) {
         const auto q0 = static_cast<std::size_t>(b) * pair_block_size;
-        pair_block<false>(q0, std::min(static_cast<std::size_t>(np), q0 + pair_block_size), 0, dt, min_fn);
+        pair_block<false>(q0, std::min(static_cast<std::size_t>(np), q0 + pair_block_size), 0, Pass::own, dt, min_fn);
       }
 #pragma omp for schedule(static)
       for (std::int64_t q = 0; q < nw; ++q) wall_kernel<false>(static_cast<std::size_t>(q), dt, min_fn_wall);
