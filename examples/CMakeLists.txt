@@ -29,6 +29,14 @@ set_target_properties(reverse_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 add_test(NAME example_reverse_fault COMMAND reverse_fault --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
 
+# resumed from a checkpoint taken near the end of the slip: the series, the profile at the offset
+# and the frame lists (the observer's, carried in the checkpoint) come out as if never stopped
+add_test(NAME example_reverse_fault_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:reverse_fault>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/resume_test dip61_checkpoint.bin
+                 dip61_series.csv,profile_dip61_offset50mm.csv,dip61.pvd,dip61_pipe.pvd
+                 --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --dip 61 --checkpoint-every 0.02)
+
 add_executable(axial_pullout axial_pullout/main.cpp)
 target_link_libraries(axial_pullout PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(axial_pullout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout)

@@ -65,11 +65,14 @@ class Checkpoints {
   }
   /// A checkpoint once the interval has passed (call from the run's observer).
   void observe(const Sim& s) {
-    if (every_s_ > 0 && s.time_s() >= next_s_) {
+    if (every_s_ > 0 && !closed_ && s.time_s() >= next_s_) {
       save(s);
       next_s_ += every_s_;
     }
   }
+  /// No more checkpoints: call before the observation of the run's end that follows run_until(). A
+  /// checkpoint holding that observation would make a run resumed from it observe the end twice.
+  void close() { closed_ = true; }
   /// After run_until(): false if the run went to its end; true if a signal stopped it, after the
   /// checkpoint is written and the way to continue printed (the caller flushes its outputs and
   /// returns exit_code()).
@@ -94,6 +97,7 @@ class Checkpoints {
     s.save_checkpoint(path_, [&](pipedem::io::StateWriter& w) { w(observer); });
   }
   double every_s_, next_s_ = 0.0;
+  bool closed_ = false;
   std::string path_, resume_;
   std::vector<char> observer_;  ///< a resumed run's observer state, as read, until track()
   std::function<void(pipedem::io::StateWriter&)> write_;

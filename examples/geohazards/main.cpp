@@ -240,6 +240,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     series.write();
     return {checkpoints.exit_code()};
   }
+  checkpoints.close();  // the end's observation: not replayed by a resumed run
   observe(sim);
   series.write();
   frames.last(sim);

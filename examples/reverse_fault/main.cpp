@@ -198,6 +198,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
     series.write();
     return {out, checkpoints.exit_code()};
   }
+  checkpoints.close();  // the end's observation: not replayed by a resumed run
   observe(sim);
   series.write();
   frames.last(sim);

@@ -271,6 +271,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
     stopped.exit_code = checkpoints.exit_code();
     return stopped;
   }
+  checkpoints.close();  // the end's observation: not replayed by a resumed run
   observe(sim);
   series.write();
   nodes.write();
