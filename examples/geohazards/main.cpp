@@ -10,7 +10,7 @@
 //   geohazards [--hazard uplift|settlement25|settlement50|landslide] [--width 0.15] [--d-min 0.012]
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
 //              [--bond-strength 10000] [--dt-fraction 0.2] [--settle 0.2] [--hold S]
-//              [--deposition-friction 35] [--beam-every 0] [--packing FILE]
+//              [--deposition-friction 35] [--beam-every 0] [--packing FILE] [--seed 3]
 //              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
 //              [--checkpoint-every S] [--resume CHECKPOINT]
 //
@@ -60,6 +60,7 @@ struct Options {
   bool hold_given = false;
   double deposition_friction_deg = 35.0;  ///< grain friction while the packing is poured [deg] (rolling resistance off below 35)
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
+  unsigned seed = 3;   ///< of the random cloud the packing is poured from (another seed, another packing)
   std::string packing, out = "out/geohazards", hazard = "uplift";
   examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false;
@@ -112,7 +113,7 @@ dem::Packing build_packing(const Options& o) {
   const double cloud_fraction = 0.33, settled_fraction = 0.6;
   const Vec3 cloud_hi(hi.x(), hi.y(), height * settled_fraction / cloud_fraction);
   soil.walls = walls::box(lo, cloud_hi, 0b011111);
-  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = 3};
+  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = o.seed};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               box_length, o.width_m, cloud_hi.z());
@@ -371,6 +372,7 @@ int main(int argc, char** argv) {
       else if (key == "--bond-strength") o.bond_strength_pa = args.number();
       else if (key == "--hazard") o.hazard = args.value();
       else if (key == "--packing") o.packing = args.value();
+      else if (key == "--seed") o.seed = args.seed();
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
@@ -384,7 +386,7 @@ int main(int argc, char** argv) {
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
-                                         "--settle, --hold, --deposition-friction, --beam-every, --packing, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
+                                         "--settle, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50" && o.hazard != "landslide")
       throw input_error("--hazard", o.hazard, "uplift, settlement25, settlement50 or landslide");
