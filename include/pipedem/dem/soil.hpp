@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -598,6 +599,9 @@ class Soil {
     }
     keep_bonded(pp_);
     pp_.rebuild(fresh_, fresh_keys_, particles.size(), true);
+    if (pp_.size() >= pair_index_limit)  // pair_block keeps two flags in an index's top bits
+      throw std::length_error("pipedem::dem::Soil: " + std::to_string(pp_.size()) + " candidate particle pairs, more than the " +
+                              std::to_string(pair_index_limit) + " a pair block indexes");
     fresh_.clear();
     fresh_keys_.clear();
     keep_bonded(wp_);
@@ -759,6 +763,7 @@ class Soil {
   PIPEDEM_NOINLINE void pair_block(std::size_t q0, std::size_t q1, [[maybe_unused]] index_t shared_from,
                                    [[maybe_unused]] Pass pass, double dt, double min_fn) {
     constexpr std::uint32_t shared_bit = 1u << 31, from_arrays_bit = 1u << 30, index_bits = from_arrays_bit - 1;
+    static_assert(pair_index_limit == from_arrays_bit);
     std::array<std::uint32_t, pair_block_size> touching, apart;
     std::array<double, pair_block_size> dist, inv_dist;
     std::size_t n_touching = 0, n_apart = 0;
@@ -843,6 +848,7 @@ class Soil {
     h = History{};
   }
   static constexpr std::size_t pair_block_size = 256;
+  static constexpr std::size_t pair_index_limit = std::size_t{1} << 30;
 
   /// What a particle pair adds to its particles' sums.
   struct PairSums {
