@@ -343,7 +343,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       "set title 'paper 004 fig. 13: radial pressure on the pipe'\nset xlabel 'angle from the +y springline [deg] (90 crown, 270 invert)'\n"
       "set ylabel 'pressure [Pa]'\nset offsets 0, 0, 0, 0\nplot 'radial_pressure.csv' using 1:2 with linespoints title 'at rest', '' using 1:3 with linespoints title 'at peak'\n"
       "unset multiplot\n";
-  if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(gnuplot missing: axial_pullout.plt left for later)\n");
+  if (!io::run_gnuplot(o.out + "/axial_pullout.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on axial_pullout.plt, left for later)\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("wall time %.0f s\n", wall_s);
   // one line for scripts (bench/pullout_accuracy.sh)

@@ -254,7 +254,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
       "set ylabel 'M_y [N m]'\nplot 'profile_dem.csv' using 3:8 with lines lw 2 title 'DEM', 'profile_springs.csv' using 3:8 with lines title 'springs'\n"
       "set ylabel 'N [N]'\nset xlabel 'x [m]'\nplot 'profile_dem.csv' using 3:7 with lines lw 2 title 'DEM', 'profile_springs.csv' using 3:7 with lines title 'springs'\n"
       "unset multiplot\n";
-  if (!io::run_gnuplot(o.out + "/fault_types.plt", plot)) std::printf("(gnuplot missing: fault_types.plt left for later)\n");
+  if (!io::run_gnuplot(o.out + "/fault_types.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on fault_types.plt, left for later)\n");
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("wall time %.0f s\n", result.wall_s);
   std::printf("key: moment_foot=%.6g moment_hanging=%.6g axial=%.6g grains=%zu dt_s=%.6g beam_every=%d wall_s=%.3f\n", d.moment_foot_nm,

@@ -302,7 +302,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       (slide ? std::string("\n")
              : ", 'measured.csv' using 1:2 with " + std::string(uplift ? "points pt 7 ps 1.5" : "points pt 2 ps 1.5") +
                    " title 'paper 003, measured peaks at the full movement'\n");
-  if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(gnuplot missing: geohazards.plt left for later)\n");
+  if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on geohazards.plt, left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   RunResult result{0, c.tension, c.compression, gauged_at(end, 0.75, slide), gauged_at(end, 1.05, slide)};
   if (o.check && uplift) {

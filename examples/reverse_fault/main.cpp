@@ -300,7 +300,7 @@ int main(int argc, char** argv) {
       first = false;
     }
     plot << "\n";
-    if (!io::run_gnuplot(o.out + "/reverse_fault.plt", plot.str())) std::printf("(gnuplot missing: reverse_fault.plt left for later)\n");
+    if (!io::run_gnuplot(o.out + "/reverse_fault.plt", plot.str())) std::printf("(no PNG: gnuplot is missing or failed on reverse_fault.plt, left for later)\n");
     std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (o.check_error) {
       // the same packing at half the step with the pipe every step (bench/coupled_accuracy.sh's finest)

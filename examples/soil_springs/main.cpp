@@ -167,7 +167,7 @@ void paper002(const Options& o) {
       plot += "'paper002_case" + std::to_string(100 + 10 * d + f) + ".csv' using 3:7 with lines title 'H = " + std::to_string(0.3 * d).substr(0, 3) + " m'" + (d < 3 ? ", " : "\n");
   }
   plot += "unset multiplot\n";
-  if (!io::run_gnuplot(o.out + "/paper002.plt", plot)) std::printf("(gnuplot missing: paper002.plt left for later)\n");
+  if (!io::run_gnuplot(o.out + "/paper002.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on paper002.plt, left for later)\n");
 }
 
 void paper003(const Options& o) {
@@ -237,7 +237,7 @@ void paper003(const Options& o) {
     plot += std::string("set title '") + files[k] + "'\nset xlabel 'x from the left end [m]'\nset ylabel 'strain'\nplot 'paper003_" + files[k] +
             ".csv' using 3:" + (k == 3 ? "13" : "10") + " with lines title 'springs'\n";
   plot += "unset multiplot\n";
-  if (!io::run_gnuplot(o.out + "/paper003.plt", plot)) std::printf("(gnuplot missing: paper003.plt left for later)\n");
+  if (!io::run_gnuplot(o.out + "/paper003.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on paper003.plt, left for later)\n");
 }
 }  // namespace
 

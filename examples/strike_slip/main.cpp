@@ -291,7 +291,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
         "plot 'energy.csv' using 1:3 with lines lw 2 title 'work in', '' using 1:($13+$14+$15+$16+$17) with lines lw 2 "
         "title 'dissipated', '' using 1:($7+$8+$9+$10+$11+$12-$19) with lines lw 2 title 'stored - initial (kinetic, elastic, potential, pipe)', "
         "'' using 1:18 with lines title 'balance error'\n";
-    if (!io::run_gnuplot(o.out + "/energy.plt", energy_plot)) std::printf("(gnuplot missing: energy.plt left for later)\n");
+    if (!io::run_gnuplot(o.out + "/energy.plt", energy_plot)) std::printf("(no PNG: gnuplot is missing or failed on energy.plt, left for later)\n");
   }
   beam::write_pipe_profile(o.out + "/profile.csv", sim.pipe());
 
@@ -337,7 +337,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
       "set title 'fig. 9: largest node force against slip'\nset xlabel 'slip [mm]'\nset ylabel 'F [N]'\n"
       "plot 'strike_slip.csv' using ($2*1000):5 with lines lw 2 title 'pipedem', " + std::to_string(intercept) + " + " +
       std::to_string(slope / 1000) + " * x with lines dt 2 title 'line'\nunset multiplot\n";
-  if (!io::run_gnuplot(o.out + "/strike_slip.plt", plot)) std::printf("(gnuplot missing: strike_slip.plt left for later)\n");
+  if (!io::run_gnuplot(o.out + "/strike_slip.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on strike_slip.plt, left for later)\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("wall time %.0f s\n", wall_s);
   // one line for scripts (bench/coupled_accuracy.sh)
