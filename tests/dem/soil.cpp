@@ -4,8 +4,6 @@
 
 #include <omp.h>
 
-#include <cstring>
-
 #include "../support/scenes.hpp"
 
 namespace soil_test {
@@ -14,10 +12,7 @@ using namespace pipedem;
 template <class Search>
 using Frictional = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::VelocityVerlet, Search>;
 
-/// Bitwise equality of two matrices, reported as one bool (doctest would print them whole).
-bool same_bits(const Mat3X& a, const Mat3X& b) {
-  return a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(double) * 3 * a.cols()) == 0;
-}
+using test::same_bits;
 
 template <class SoilT>
 void configure(SoilT& soil) {

@@ -5,8 +5,6 @@
 
 #include <omp.h>
 
-#include <cstring>
-
 #include "../support/scenes.hpp"
 
 #if !defined(__FMA__) && !defined(__aarch64__)
@@ -16,9 +14,7 @@
 namespace fma_test {
 using namespace pipedem;
 
-bool same_bits(const Mat3X& a, const Mat3X& b) {
-  return a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(double) * 3 * a.cols()) == 0;
-}
+using test::same_bits;
 
 /// 1 and 2 threads, `steps` steps of two lattices of 12 x 12 x 24 spheres falling into a box.
 template <class SoilT, class Configure>

@@ -2,6 +2,7 @@
 // Small scenes shared by tests: a jittered lattice in a box (the peers' settle scene, scaled).
 #include <pipedem/pipedem.hpp>
 
+#include <cstring>
 #include <random>
 
 namespace pipedem::test {
@@ -27,6 +28,11 @@ Vec3 lattice(SoilT& soil, int n, double r_min, double r_max, unsigned seed = 1, 
 }  // namespace pipedem::test
 
 namespace pipedem::test {
+/// Bitwise equality of two matrices, reported as one bool (doctest would print them whole).
+inline bool same_bits(const Mat3X& a, const Mat3X& b) {
+  return a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(double) * 3 * a.cols()) == 0;
+}
+
 /// Columns of m (a per-particle array of `soil`) in the order of the permanent ids, so that runs
 /// that reordered their particles differently can be compared.
 template <class SoilT>
