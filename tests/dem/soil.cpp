@@ -148,6 +148,40 @@ std::string message_of(F&& f) {
   return "no input_error";
 }
 
+TEST_CASE("wall loads: grains come to rest in a box and its walls carry their weight") {
+  // At rest the walls hold the grains up: the loads on them add up to the grains' weight, sum m g
+  // (Newton), the grains push the side walls outwards, and the floor carries what the side walls'
+  // friction does not. Read from the scattering path and from the gather path of an
+  // energy-tracking soil (another summation), the same loads to round-off.
+  using Tracked = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::VelocityVerlet, search::VerletCells, none, none,
+                            dem::TrackEnergy>;
+  Frictional<search::VerletCells> soil;
+  Tracked tracked;
+  configure(soil);
+  configure(tracked);
+  soil.keep_wall_loads = true;
+  const Vec3 box = test::lattice(soil, 5, 3e-3, 5e-3);
+  test::lattice(tracked, 5, 3e-3, 5e-3);
+  CHECK_THROWS_AS(Frictional<search::VerletCells>{}.wall_load_n(0), std::logic_error);
+  for (int k = 0; k < 25000; ++k) {
+    soil.step();
+    tracked.step();
+  }
+  const Vec3 weight = soil.particles.mass_kg.sum() * soil.gravity_mps2;
+  Vec3 total = Vec3::Zero();
+  for (std::size_t w = 0; w < soil.walls.size(); ++w) total += soil.wall_load_n(w);
+  CHECK(soil.particles.kinetic_energy_j() < 1e-6 * weight.norm() * box.z());  // at rest: almost no kinetic energy left
+  CHECK((total - weight).norm() < 1e-3 * weight.norm());
+  // walls::box: x low, x high, y low, y high, z low (the floor)
+  const Vec3 floor = soil.wall_load_n(4);
+  CHECK(floor.z() < 0.0);
+  CHECK(floor.z() >= weight.z() * (1 + 1e-3));
+  CHECK(soil.wall_load_n(0).x() < 0.0);  // the grains push the x walls outwards (the floor's friction may take a part)
+  CHECK(soil.wall_load_n(1).x() > 0.0);
+  for (std::size_t w = 0; w < soil.walls.size(); ++w) CHECK((tracked.wall_load_n(w) - soil.wall_load_n(w)).norm() < 1e-9 * weight.norm());
+  CHECK_THROWS_AS(soil.wall_load_n(soil.walls.size()), input_error);
+}
+
 TEST_CASE("bad input throws input_error naming the field, its value and the allowed range") {
   using S = dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::BruteForce>;
   auto make = [] {

@@ -170,6 +170,9 @@ class Soil {
   /// Reorder the particles by cell at each rebuild (cell-grid searches), so that neighbours are
   /// near in memory. Indices then change; ids do not: find a particle with index_of(id).
   bool reorder_by_cell = true;
+  /// Keep each wall contact's force for wall_load_n (always kept when the soil tracks energy).
+  /// Off by default: kept always, the stores cost the settle bench 1.5 % (0.23 wall pairs per grain).
+  bool keep_wall_loads = false;
   /// Where warnings go (a step above the recommended fraction of the limit, ...).
   std::function<void(const std::string&)> warn = [](const std::string& s) { std::cerr << "pipedem: warning: " << s << '\n'; };
 
@@ -397,6 +400,20 @@ class Soil {
     wall_torque_.resize(3, static_cast<Eigen::Index>(wp_.size()));
   }
   const contact_list_type& wall_contacts() const { return wp_; }
+
+  /// \brief The force the grains put on `walls[w]` at the last force evaluation [N]: minus the sum
+  /// of its contacts' forces on them, in contact order (the same bits for any thread count). A
+  /// shear box's frame, a pullout box's floor: what a load cell on that part would read.
+  Vec3 wall_load_n(std::size_t w) const {
+    if (!tracks_energy && !keep_wall_loads)
+      throw std::logic_error("Soil::wall_load_n: set keep_wall_loads = true before the steps whose wall loads you read");
+    check::in_range("wall index", static_cast<double>(w), 0.0, static_cast<double>(walls.size()) - 1.0,
+                    "[0, walls.size() - 1]");
+    Vec3 f = Vec3::Zero();
+    for (std::size_t q = 0; q < wp_.size(); ++q)
+      if (wp_.pairs[q].j == w) f -= wall_force_.col(static_cast<Eigen::Index>(q));
+    return f;
+  }
 
   /// Particle-particle pairs now in contact (overlap > 0).
   std::size_t touching_pairs() const {
@@ -937,6 +954,7 @@ class Soil {
     if constexpr (has_cohesion) bonded = h.bond.bonded;
     if (t.overlap_m <= 0.0 && !bonded) {
       if constexpr (Scatter) {
+        if (keep_wall_loads) wall_force_.col(qi).setZero();
         h = History{};
         return;
       }
@@ -954,12 +972,12 @@ class Soil {
     const Response r = respond(*wall_law, c, h, dt, min_fn);
     Vec3 ti = -li * t.normal.cross(r.force.tangential_n);
     if constexpr (has_rolling) ti += r.rolling_moment_nm;
+    if (!Scatter || keep_wall_loads) wall_force_.col(qi) = r.force.force_on_i_n;
     if constexpr (Scatter) {
       particles.force_n.col(i) += r.force.force_on_i_n;
       particles.torque_nm.col(i) += ti;
       return;
     }
-    wall_force_.col(qi) = r.force.force_on_i_n;
     wall_torque_.col(qi) = ti;
     if constexpr (tracks_energy) {
       auto& e = energy_.walls;
