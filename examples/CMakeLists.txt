@@ -71,6 +71,10 @@ add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --
 # zone's middle, more than 10 % beyond its compression outside the zone
 add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide --d-min 0.02 --d-max 0.024 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_landslide)
+# the soil in triaxial compression at a tiny size: the peak deviator grows with the confining
+# pressure by at least 10 %, and each peak friction angle lies between 15 and 75 deg
+add_test(NAME example_geohazards_triaxial COMMAND geohazards --triaxial --d-min 0.02 --d-max 0.024 --sample-width 0.12
+         --confining 1000,4000 --axial-strain 0.03 --check --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_triaxial)
 # resumed from a checkpoint taken after the bonds are made, the run ends where it would have
 add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>

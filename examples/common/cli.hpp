@@ -4,6 +4,7 @@
 // (`--parameters FILE`, pipedem/io/parameter_file.hpp: each `name value` line reads as `--name value`
 // at that place, so later options override it), the thread count, the progress line of a
 // packing that settles, and the table of an error estimate against a finer run (--check-error).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -45,6 +46,18 @@ class Arguments {
   }
   /// The option's value as a number (all of it, finite).
   double number() { return pipedem::io::parse_number(key_, value()); }
+  /// The option's value as a comma-separated list of numbers (each all of it, finite), not empty.
+  std::vector<double> numbers() { return numbers(value()); }
+  /// `list` read as the option's comma-separated numbers.
+  std::vector<double> numbers(const std::string& list) const {
+    std::vector<double> v;
+    for (std::size_t a = 0;;) {
+      const std::size_t b = std::min(list.find(',', a), list.size());
+      v.push_back(pipedem::io::parse_number(key_, list.substr(a, b - a)));
+      if (b == list.size()) return v;
+      a = b + 1;
+    }
+  }
   /// The option's value as a whole number in [lo, hi]; `range` says so in the error.
   long long whole(double lo, double hi, const std::string& range) {
     const double v = number();

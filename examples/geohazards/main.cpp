@@ -9,10 +9,17 @@
 //
 //   geohazards [--hazard uplift|settlement25|settlement50|landslide] [--width 0.15] [--d-min 0.012]
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
-//              [--bond-strength 10000] [--dt-fraction 0.2] [--settle 0.2] [--hold S]
+//              [--bond-strength 140000] [--dt-fraction 0.2] [--settle 0.2] [--hold S]
 //              [--deposition-friction 35] [--beam-every 0] [--packing FILE] [--seed 3]
 //              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
-//              [--checkpoint-every S] [--resume CHECKPOINT]
+//              [--checkpoint-every S] [--resume CHECKPOINT] [--grain-modulus 5e7] [--rolling-moment 0.3]
+//   geohazards --triaxial [--confining 1000,2500,5000] [--sample-width 0.2] [--strain-rate 0.2]
+//              [--axial-strain 0.1] [--grain-modulus 5e7] [--rolling-moment 0.3] [the soil's options above]
+//
+// --triaxial runs the soil in drained triaxial compression instead (triaxial.hpp): its peak
+// strength at each confining pressure, fitted to c and phi beside the silty sand's 1210 Pa and
+// 34.6 deg (and, with --deposition-friction 0 --grain-modulus 1.5e8 --bond-strength 0
+// --confining 25000, paper 004's calibration: phi_peak 45 deg).
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
 // SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
@@ -45,101 +52,11 @@
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
 
+#include "scene.hpp"
+#include "triaxial.hpp"
+
 namespace {
-using namespace pipedem;
-using Law = contact::CundallStrack;
-using Rolling = contact::YadeRolling;
-using Soil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search::VerletCells, contact::CohesiveBond>;
-using Pipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::Corotational, beam::Newmark>;
-
-struct Options {
-  double width_m = 0.15, d_min_m = 0.012, d_max_m = 0.018, uplift_m = 0.1, speed_mps = 0.5, bond_strength_pa = 1.0e4;
-  double dt_fraction = 0.2;
-  double settle_s = 0.2;  ///< time before the hazard starts [s]: the pipe's contacts settle, then (at half) the bonds form
-  double hold_s = 0.0;    ///< time the run goes on after the ground stops [s]; unless given, 0.1 s for a settlement, 0 otherwise
-  bool hold_given = false;
-  double deposition_friction_deg = 35.0;  ///< grain friction while the packing is poured [deg] (rolling resistance off below 35)
-  int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
-  unsigned seed = 3;   ///< of the random cloud the packing is poured from (another seed, another packing)
-  std::string packing, out = "out/geohazards", hazard = "uplift";
-  examples::CheckpointOptions checkpoints;
-  bool check = false, check_error = false;
-};
-
-// paper 003's sandbox and silty sand (phi 34.6 deg, c 1210 Pa, bulk density 1631 kg/m^3); its
-// table 1 (the pipe) is empty in our text: DN50 UPVC, D 50 mm, wall 2.4 mm, E 3.0 GPa, 1400 kg/m^3
-// (REFERENCES.md)
-constexpr double box_length = 1.5, soil_height = 0.5, pipe_z = 0.2, fault_x = 1.0, bulk_density = 1631.0;
-constexpr double slide_burial = 0.07;  // paper 003's landslide test: the pipe's axis 70 mm below the surface
-
-/// The height of the ground the hazard needs: the landslide test's is cut down to its burial.
-double ground_height(const Options& o) { return o.hazard == "landslide" ? pipe_z + slide_burial : soil_height; }
-constexpr double pipe_d = 0.050, pipe_t = 0.0024, pipe_e = 3.0e9, pipe_density = 1400.0;
-// not from the paper (it modelled the soil by SPH and springs, not DEM): Cundall-Strack E 50 MPa,
-// K_T/K_N 0.7, phi_micro 35 deg with Yade's rolling resistance (beta_r 0.15, eta_r 1.0) as paper
-// 004's dense sand; pipe-grain friction tan(0.6 phi) (ALA's coating factor for a smooth pipe)
-constexpr double grain_e = 5.0e7, stiffness_ratio = 0.7, phi_micro = 35.0, phi_soil = 34.6;
-constexpr double gauge_spacing = 0.15;  // crown gauges S1 ... S11 every 0.15 m from the left end
-
-Soil make_soil(const Options& o) {
-  Soil soil;
-  soil.law = {grain_e, stiffness_ratio, phi_micro};
-  Law smooth = soil.law;
-  smooth.friction_angle_deg = 0.0;  // acrylic walls
-  soil.wall_law = smooth;
-  soil.rolling = {.stiffness_coefficient = 0.15, .moment_coefficient = 1.0};
-  // normal and shear bond strength over min(r)^2; not calibrated to c = 1210 Pa (no DEM test of the
-  // silty sand yet): an option
-  soil.cohesion = {.normal_strength_pa = o.bond_strength_pa, .shear_strength_pa = o.bond_strength_pa};
-  soil.integrator.coefficient = 0.2;
-  soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
-  return soil;
-}
-
-/// Random cloud, deposition under gravity (local damping 0.7, no bonds yet, the grains 25x softer
-/// so that the step is 5x longer; the overlaps at rest reach about 2 % of a radius at the floor),
-/// the grains above the soil's height and inside the pipe's volume removed; saved to
-/// out/packing.txt.
-dem::Packing build_packing(const Options& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Soil soil = make_soil(o);
-  soil.integrator.coefficient = 0.7;
-  soil.law.young_modulus_pa /= 25.0;
-  soil.wall_law->young_modulus_pa /= 25.0;
-  soil.law.friction_angle_deg = o.deposition_friction_deg;
-  if (o.deposition_friction_deg < phi_micro) soil.rolling = {};
-  const double height = ground_height(o);
-  const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, height);
-  const double cloud_fraction = 0.33, settled_fraction = 0.6;
-  const Vec3 cloud_hi(hi.x(), hi.y(), height * settled_fraction / cloud_fraction);
-  soil.walls = walls::box(lo, cloud_hi, 0b011111);
-  dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = o.seed};
-  const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
-  std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
-              box_length, o.width_m, cloud_hi.z());
-  // the landslide's ground (52,000 grains, the paper's full width) stops at a kinetic energy ratio
-  // of 1e-4 instead of 1e-5, where its unbalanced force is below 0.03 already: 0.2 s of deposition
-  // less, to keep the default run within 5 minutes on 2 cores (measured: 300 s with 1e-5)
-  const double kinetic_ratio = o.hazard == "landslide" ? 1e-4 : 1e-5;
-  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = kinetic_ratio, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
-                             [&] { soil.step(); }, examples::settle_progress(0.05));
-  std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
-  auto& p = soil.particles;
-  p.erase_if([&](index_t i) { return p.position_m(2, i) > height; });
-  dem::remove_inside(p, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_d});
-  // the grains' density chosen so that the bulk density is the silty sand's (REFERENCES.md:
-  // 1631 / (1 - porosity)), from the porosity below the pipe
-  const double n = dem::porosity(p, Vec3(0.05, lo.y(), 0.01), Vec3(box_length - 0.05, hi.y(), pipe_z - 0.5 * pipe_d - 0.01));
-  const double scale = bulk_density / (1.0 - n) / 2650.0;
-  p.mass_kg *= scale;
-  p.inertia_kgm2 *= scale;
-  p.velocity_mps.setZero();
-  p.spin_radps.setZero();
-  std::printf("  ground: %zu grains, porosity %.3f below the pipe, grain density %.0f kg/m^3 for a bulk density of %.0f, %.0f s\n", p.size(), n,
-              2650.0 * scale, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
-  return {p, lo, hi};
-}
+using namespace geohazards;
 
 /// The strain where the paper's gauges are: the crown, or for the landslide the springline that
 /// faces the slide (-y).
@@ -183,7 +100,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   const beam::LinearElastic upvc{pipe_e, 0.38, pipe_density};
   auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(box_length, 0, pipe_z), 30,
                                      beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t), upvc);
-  Law surface{grain_e, stiffness_ratio, std::atan(std::tan(0.6 * phi_soil * pi / 180.0)) * 180.0 / pi};
+  Law surface{o.grain_modulus_pa, stiffness_ratio, std::atan(std::tan(0.6 * phi_soil * pi / 180.0)) * 180.0 / pi};
   PipeSetup<Pipe, Law, Rolling> setup{model, upvc, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::pinned, PipeEnd::pinned}, surface, {}};
   setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
@@ -383,10 +300,18 @@ int main(int argc, char** argv) {
       else if (key == "--deposition-friction") o.deposition_friction_deg = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--full") o.width_m = 0.5, o.d_min_m = 0.008, o.d_max_m = 0.012;
+      else if (key == "--grain-modulus") o.grain_modulus_pa = args.number();
+      else if (key == "--rolling-moment") o.rolling_moment = args.number();
+      else if (key == "--triaxial") o.triaxial = true;
+      else if (key == "--confining") o.confining_pa = args.numbers();
+      else if (key == "--sample-width") o.sample_width_m = args.number();
+      else if (key == "--strain-rate") o.strain_rate_ps = args.number();
+      else if (key == "--axial-strain") o.axial_strain = args.number();
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
-                                         "--settle, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume");
+                                         "--settle, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume, --grain-modulus, --rolling-moment, --triaxial, --confining, --sample-width, "
+                                         "--strain-rate, --axial-strain");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50" && o.hazard != "landslide")
       throw input_error("--hazard", o.hazard, "uplift, settlement25, settlement50 or landslide");
@@ -407,6 +332,15 @@ int main(int argc, char** argv) {
     if (o.hazard == "landslide" && !(0.5 * o.width_m > 0.5 * pipe_d + o.uplift_m + 2 * o.d_max_m))
       throw input_error("--width", o.width_m, "> D + 2 (movement + 2 d_max) for the landslide: its moving side wall must stop short of the pipe");
     std::filesystem::create_directories(o.out);
+    check::in_range("--grain-modulus", o.grain_modulus_pa, 1e5, 1e12, "[1e5, 1e12] Pa");
+    check::non_negative("--rolling-moment", o.rolling_moment);
+    if (o.triaxial) {
+      for (const double p : o.confining_pa) check::in_range("--confining", p, 1.0, 1e7, "[1, 1e7] Pa each");
+      check::in_range("--sample-width", o.sample_width_m, 5 * o.d_max_m, 2.0, "[5 d_max, 2] m");
+      check::in_range("--strain-rate", o.strain_rate_ps, 1e-4, 10.0, "[1e-4, 10] /s");
+      check::in_range("--axial-strain", o.axial_strain, 1e-3, 0.4, "[0.001, 0.4]");
+      return triaxial(o);
+    }
     char movement[96];
     if (o.hazard == "uplift")
       std::snprintf(movement, sizeof movement, "the right block (x > %.2f m) rises %.0f mm at %.2f m/s", fault_x, 1e3 * o.uplift_m, o.speed_mps);
@@ -416,7 +350,7 @@ int main(int argc, char** argv) {
       std::snprintf(movement, sizeof movement, "the central 500 mm settle by the paper's %s mm profile", o.hazard.substr(10).c_str());
     std::printf("geohazards (paper 003, %s): sandbox %.2f x %.2f m, %.2f m of grains %.0f-%.0f mm (Cundall-Strack E %.0f MPa, phi %.0f deg, "
                 "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); %s\n",
-                o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, grain_e / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
+                o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_modulus_pa / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
                 pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, movement);
     std::printf("%.2f s of settling before the ground moves (bonds at half of it), %.2f s after it stops\n", o.settle_s, o.hold_s);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);

@@ -206,13 +206,6 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   return {out};
 }
 
-std::vector<double> parse_list(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stod(item));
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -224,12 +217,12 @@ int main(int argc, char** argv) {
       const std::string& key = args.key();
       if (key == "--dip") {
         const auto v = args.value();
-        o.dips = v == "both" ? std::vector<double>{61.0, 45.0} : parse_list(v);
+        o.dips = v == "both" ? std::vector<double>{61.0, 45.0} : args.numbers(v);
       } else if (key == "--length") o.length_m = args.number();
       else if (key == "--width") o.width_m = args.number();
       else if (key == "--height") o.height_m = args.number();
       else if (key == "--burial") o.burial_m = args.number();
-      else if (key == "--offsets") o.offsets_m = parse_list(args.value());
+      else if (key == "--offsets") o.offsets_m = args.numbers();
       else if (key == "--d-min") o.d_min_m = args.number();
       else if (key == "--d-max") o.d_max_m = args.number();
       else if (key == "--grain-density") o.grain_density = args.number();
