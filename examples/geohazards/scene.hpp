@@ -1,6 +1,6 @@
 #pragma once
 // The geohazards example's scene: its options, paper 003's sandbox and silty sand, the DEM soil
-// standing for it, and the packing poured into the sandbox (main.cpp) or a shear box
+// standing for it, and the packing poured into the sandbox (main.cpp) or a triaxial cell
 // (triaxial.hpp).
 #include <cstdio>
 #include <chrono>

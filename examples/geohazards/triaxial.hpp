@@ -37,7 +37,7 @@ struct TriaxialTest {
 };
 
 /// The friction angle that the stresses mobilise with no cohesion: sin(phi) = (s1 - s3) / (s1 + s3).
-inline double mobilised_phi_deg(double s1, double s3) { return std::asin((s1 - s3) / (s1 + s3)) * 180.0 / pi; }
+inline double mobilised_phi_deg(double s1, double s3) { return std::asin(std::clamp((s1 - s3) / (s1 + s3), -1.0, 1.0)) * 180.0 / pi; }
 
 /// One test at confining pressure `p3_pa` on the sample (its grains, and the cell [lo, hi]); its
 /// curve appended to `curve`.
@@ -79,6 +79,7 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
 
   // consolidation: every wall but the floor a piston, until each reads p3 within 1 % and the grains are at rest
   const double t_start = soil.time_s();
+  bool consolidated = false;
   for (;;) {
     for (const int k : {0, 1, 2, 3, lid}) piston(k);
     soil.step();
@@ -86,7 +87,8 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
     bool at_pressure = true;
     for (int k = 0; k < 6; ++k) at_pressure = at_pressure && std::abs(pressure(k) - p3_pa) < 0.01 * p3_pa;
     const double kinetic = soil.particles.kinetic_energy_j(), scale = p3_pa * volume() * 1e-6;  // against the work p V 1e-6
-    if ((at_pressure && kinetic < scale) || soil.time_s() - t_start > 2.0) break;
+    consolidated = at_pressure && kinetic < scale;
+    if (consolidated || soil.time_s() - t_start > 2.0) break;
   }
   if (o.bond_strength_pa > 0) soil.bond_contacts();
   auto bonds = [&] {
@@ -96,7 +98,8 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
   };
   TriaxialTest t{.confining_pa = p3_pa, .porosity = cell_porosity(), .grains = soil.particles.size(),
                  .bonds_at_start = bonds()};
-  std::printf("  p3 %.0f Pa: consolidated in %.3f s, porosity %.3f, %zu bonds\n", p3_pa, soil.time_s() - t_start, t.porosity, t.bonds_at_start);
+  std::printf("  p3 %.0f Pa: consolidated in %.3f s%s, porosity %.3f, %zu bonds\n", p3_pa, soil.time_s() - t_start,
+              consolidated ? "" : " (not every wall within 1 % of the pressure, or not at rest: stopped at 2 s)", t.porosity, t.bonds_at_start);
 
   // compression: the lid down at the strain rate, the floor still, the side walls pistons
   const double h0 = extent(2), v0 = volume();
