@@ -55,7 +55,7 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
     n[k / 2] = k % 2 ? -1.0 : 1.0;
     soil.walls.push_back(walls::Wall::plane(k % 2 ? hi : lo, n));
   }
-  constexpr int floor = 4, lid = 5;
+  constexpr int base = 4, lid = 5;
   soil.prepare();
   const double dt = soil.dt_s();
   auto extent = [&](int axis) { return soil.walls[2 * axis + 1].point_m[axis] - soil.walls[2 * axis].point_m[axis]; };
@@ -103,7 +103,7 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
 
   // compression: the lid down at the strain rate, the floor still, the side walls pistons
   const double h0 = extent(2), v0 = volume();
-  soil.walls[floor].velocity_mps.setZero();
+  soil.walls[base].velocity_mps.setZero();
   soil.walls[lid].velocity_mps = Vec3(0, 0, -o.strain_rate_ps * h0);
   io::VtkSeries frames(o.out, "triaxial_" + std::to_string(static_cast<int>(std::lround(p3_pa))) + "pa");
   frames.write(soil.particles, soil.time_s());
@@ -115,7 +115,7 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
     for (const int k : {0, 1, 2, 3}) piston(k);
     soil.step();
     const double strain = 1.0 - extent(2) / h0;
-    s1_sum += 0.5 * (pressure(floor) + pressure(lid)), s3_sum += lateral(), ++n;
+    s1_sum += 0.5 * (pressure(base) + pressure(lid)), s3_sum += lateral(), ++n;
     if (strain < from + interval) continue;
     const double s1 = s1_sum / n, s3 = s3_sum / n, phi = mobilised_phi_deg(s1, s3);
     curve.add({p3_pa, from + 0.5 * interval, s1, s3, 1.0 - volume() / v0, phi});

@@ -403,7 +403,7 @@ class Soil {
 
   /// \brief The force the grains put on `walls[w]` at the last force evaluation [N]: minus the sum
   /// of its contacts' forces on them, in contact order (the same bits for any thread count). A
-  /// shear box's frame, a pullout box's floor: what a load cell on that part would read.
+  /// triaxial cell's piston, a pullout box's floor: what a load cell on that part would read.
   Vec3 wall_load_n(std::size_t w) const {
     if (!tracks_energy && !keep_wall_loads)
       throw std::logic_error("Soil::wall_load_n: set keep_wall_loads = true before the steps whose wall loads you read");
