@@ -792,7 +792,7 @@ class Soil {
       const double rs = particles.radius_m[i] + particles.radius_m[j];
       dist[n_touching] = d.squaredNorm();
       bool touches = dist[n_touching] < rs * rs;
-      if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
+      if constexpr (has_cohesion) touches = touches | pp_.history[q].bond.bonded;  // no branch: which pairs touch is a coin toss
       bool computed = touches, ended = !touches;
       std::uint32_t entry = static_cast<std::uint32_t>(q);
       if constexpr (Scatter) {
@@ -1023,10 +1023,20 @@ class Soil {
         const auto lo = [](const contact::IndexPair& p) { return std::min(p.i, p.j); };
         const std::size_t q0 = first_pair(pp_, first, lo), q1 = first_pair(pp_, last, lo);
         if (threads > 1) {
-          // the shared pairs lie within the list's largest index gap of the range's end
-          const std::size_t tail = first_pair(pp_, last - std::min(last - first, pp_.largest_gap), lo);
-          for (std::size_t q = tail; q < q1; q += pair_block_size)
-            pair_block<true>(q, std::min(q1, q + pair_block_size), last, Pass::shared, dt, min_fn);
+          // The shared pairs of a boundary lie within the list's largest index gap before it. The
+          // threads on either side of it compute them into the pair arrays, the lower one the first
+          // 60 % of that stretch, the upper one the rest, where the shared pairs are denser (each
+          // pair by itself, so either thread gives the same bits): neither waits long at the barrier.
+          const auto shared_part = [&](index_t range_first, index_t boundary, bool upper) {
+            const std::size_t end = first_pair(pp_, boundary, lo);
+            const std::size_t tail = first_pair(pp_, boundary - std::min(boundary - range_first, pp_.largest_gap), lo);
+            const std::size_t split = tail + (end - tail) * 3 / 5;
+            const std::size_t a = upper ? split : tail, z = upper ? end : split;
+            for (std::size_t q = a; q < z; q += pair_block_size)
+              pair_block<true>(q, std::min(z, q + pair_block_size), boundary, Pass::shared, dt, min_fn);
+          };
+          if (thread + 1 < threads) shared_part(first, last, false);
+          if (thread > 0) shared_part(static_cast<index_t>(n * (thread - 1) / threads), first, true);
 #pragma omp barrier
         }
         for (index_t k = first; k < last; ++k) {
