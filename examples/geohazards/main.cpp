@@ -9,7 +9,7 @@
 //
 //   geohazards [--hazard uplift|settlement25|settlement50|landslide] [--width 0.15] [--d-min 0.012]
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
-//              [--bond-strength 140000] [--dt-fraction 0.2] [--settle 0.2] [--hold S]
+//              [--bond-strength 140000] [--dt-fraction 0.2] [--settle 0.2] [--bond-at S] [--hold S]
 //              [--deposition-friction 35] [--beam-every 0] [--packing FILE] [--seed 3]
 //              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
 //              [--checkpoint-every S] [--resume CHECKPOINT] [--grain-modulus 5e7] [--rolling-moment 0.3]
@@ -129,7 +129,7 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   checkpoints.track(start, start_time_s, start_written, series, frames, bonded, profile);
   const double fractions[3] = {0.25, 0.5, 1.0};
   auto observe = [&](const auto& s) {
-    if (!bonded && s.time_s() >= 0.5 * settle_s) {
+    if (!bonded && s.time_s() >= o.bond_at_s) {
       sim.soil.bond_contacts();  // the silty sand's cohesion, on the settled contacts
       bonded = true;
     }
@@ -295,7 +295,8 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
-      else if (key == "--settle") o.settle_s = args.number();
+      else if (key == "--settle") o.settle_s = args.number(), o.settle_given = true;
+      else if (key == "--bond-at") o.bond_at_s = args.number();
       else if (key == "--hold") o.hold_s = args.number(), o.hold_given = true;
       else if (key == "--deposition-friction") o.deposition_friction_deg = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
@@ -310,7 +311,7 @@ int main(int argc, char** argv) {
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
-                                         "--settle, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume, --grain-modulus, --rolling-moment, --triaxial, --confining, --sample-width, "
+                                         "--settle, --bond-at, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume, --grain-modulus, --rolling-moment, --triaxial, --confining, --sample-width, "
                                          "--strain-rate, --axial-strain");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50" && o.hazard != "landslide")
@@ -319,7 +320,13 @@ int main(int argc, char** argv) {
     check::in_range("--speed", o.speed_mps, 1e-3, 2.0, "[0.001, 2] m/s");
     check::non_negative("--bond-strength", o.bond_strength_pa);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    // the landslide's shallow ground is at rest sooner (its loaded packing's collapse is over by
+    // 0.1 s, and its surface moves 0.12 mm from 0.15 to 0.2 s: VTK frames, 2026-12-21)
+    if (o.hazard == "landslide" && !o.settle_given) o.settle_s = 0.15;
     check::in_range("--settle", o.settle_s, 0.0, 10.0, "[0, 10] s");
+    // the bonds form once the collapse is over: at 0.1 s in the landslide, half the settling in the others (0.1 s by default)
+    if (o.bond_at_s < 0.0) o.bond_at_s = o.hazard == "landslide" ? std::min(0.1, o.settle_s) : 0.5 * o.settle_s;
+    check::in_range("--bond-at", o.bond_at_s, 0.0, o.settle_s, "[0, --settle] s");
     check::in_range("--deposition-friction", o.deposition_friction_deg, 0.0, 89.0, "[0, 89] deg");
     // the soil follows a sinking floor by its weight alone: a settlement's run goes on until it has come down
     if (!o.hold_given) o.hold_s = o.hazard.rfind("settlement", 0) == 0 ? 0.1 : 0.0;
@@ -352,7 +359,7 @@ int main(int argc, char** argv) {
                 "rolling, bonds %.0f Pa), UPVC pipe D %.3f m t %.4f m E %.1f GPa at z = %.2f m (burial %.2f m); %s\n",
                 o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_modulus_pa / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
                 pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, movement);
-    std::printf("%.2f s of settling before the ground moves (bonds at half of it), %.2f s after it stops\n", o.settle_s, o.hold_s);
+    std::printf("%.2f s of settling before the ground moves (bonds at %.3g s), %.2f s after it stops\n", o.settle_s, o.bond_at_s, o.hold_s);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto r = run_hazard(o, packing, t0);

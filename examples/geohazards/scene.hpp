@@ -26,7 +26,11 @@ struct Options {
   /// silty sand's c (docs/geohazards.md: c 1216 Pa, phi 35.2 deg in triaxial compression)
   double bond_strength_pa = 1.4e5;
   double dt_fraction = 0.2;
-  double settle_s = 0.2;  ///< time before the hazard starts [s]: the pipe's contacts settle, then (at half) the bonds form
+  /// time before the hazard starts [s]: the loaded packing collapses and comes to rest, the bonds
+  /// form, the pipe's contacts settle; unless given, 0.2 s (the landslide: 0.15 s)
+  double settle_s = 0.2;
+  bool settle_given = false;
+  double bond_at_s = -1.0;  ///< when the bonds form [s]; unless given (< 0), 0.1 s for the landslide, half the settling otherwise
   double hold_s = 0.0;    ///< time the run goes on after the ground stops [s]; unless given, 0.1 s for a settlement, 0 otherwise
   bool hold_given = false;
   double deposition_friction_deg = 35.0;  ///< grain friction while the packing is poured [deg] (rolling resistance off below 35)
@@ -87,18 +91,27 @@ inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
   soil.law.friction_angle_deg = o.deposition_friction_deg;
   if (o.deposition_friction_deg < phi_micro) soil.rolling = {};
   const double height = hi.z();
-  const double cloud_fraction = 0.33, settled_fraction = 0.6;
+  // the landslide's ground (53,000 grains, the paper's full width) is poured at 0.4 of the stable
+  // step instead of 0.2 (a deposition needs stability, not accuracy: its porosity 0.506 against
+  // 0.504, 2026-12-21) and from a cloud sized for a settled solid fraction of 0.55 instead of 0.6
+  // (the grains above the ground's height are removed: 60,600 poured instead of 66,000), to keep
+  // its default run within 5 minutes on 2 cores (its pour, with the stop below, 46 s instead of
+  // 138 s); the other hazards' pours stay as they were measured
+  const bool slide = o.hazard == "landslide";
+  if (slide) soil.time_step.recommended_fraction = 0.4;
+  const double cloud_fraction = 0.33, settled_fraction = slide ? 0.55 : 0.6;
   const Vec3 cloud_hi(hi.x(), hi.y(), height * settled_fraction / cloud_fraction);
   soil.walls = walls::box(lo, cloud_hi, 0b011111);
   dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = o.seed};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               hi.x() - lo.x(), hi.y() - lo.y(), cloud_hi.z());
-  // the landslide's ground (52,000 grains, the paper's full width) stops at a kinetic energy ratio
-  // of 1e-4 instead of 1e-5, where its unbalanced force is below 0.03 already: 0.2 s of deposition
-  // less, to keep the default run within 5 minutes on 2 cores (measured: 300 s with 1e-5)
-  const double kinetic_ratio = o.hazard == "landslide" ? 1e-4 : 1e-5;
-  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = kinetic_ratio, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
+  // The landslide's deposition also stops sooner: at a kinetic energy ratio of 1e-3 and an
+  // unbalanced force of 0.15 instead of 1e-5 and 0.05 (0.70 s of deposition instead of 0.95 s with
+  // 1e-4, 1.13 s with 1e-5). Its last motions would not survive the run anyway: loaded into the
+  // run's stiffer contacts the packing jumps apart (rms speed 0.18 m/s at 0.05 s) and collapses.
+  const double kinetic_ratio = slide ? 1e-3 : 1e-5, unbalanced_ratio = slide ? 0.15 : 0.05;
+  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = kinetic_ratio, .unbalanced_force_ratio = unbalanced_ratio, .min_time_s = 0.3},
                              [&] { soil.step(); }, examples::settle_progress(0.05));
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   return soil;
