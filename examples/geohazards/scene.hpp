@@ -92,7 +92,7 @@ inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
   if (o.deposition_friction_deg < phi_micro) soil.rolling = {};
   const double height = hi.z();
   // the landslide's ground (53,000 grains, the paper's full width) is poured at 0.4 of the stable
-  // step instead of 0.2 (a deposition needs stability, not accuracy: its porosity 0.506 against
+  // step instead of 0.2 (a deposition needs stability, not accuracy: its porosity 0.507 against
   // 0.504, 2026-12-21) and from a cloud sized for a settled solid fraction of 0.55 instead of 0.6
   // (the grains above the ground's height are removed: 60,600 poured instead of 66,000), to keep
   // its default run within 5 minutes on 2 cores (its pour, with the stop below, 46 s instead of
