@@ -104,8 +104,11 @@ TEST_CASE("a periodic axis: the Verlet list agrees with a search at every step" 
   CHECK(worst < 1e-9);
 }
 
-TEST_CASE("1 and 2 threads give the same bits over 1000 steps of 2e4 particles" * doctest::test_suite("slow")) {
-  auto run = [](int threads, int& used, std::size_t& rebuilds) {
+// 3 threads (more than this 2-core machine has): a middle thread computes the shared pairs of both
+// its boundaries, the upper part of the one below and the lower part of the one above.
+TEST_CASE("1, 2 and 3 threads give the same bits over 1000 steps of 2e4 particles" * doctest::test_suite("slow")) {
+  std::size_t touching = 0;
+  auto run = [&touching](int threads, int& used, std::size_t& rebuilds) {
     omp_set_num_threads(threads);
     Frictional<search::VerletCells> soil;
     configure(soil);
@@ -113,8 +116,15 @@ TEST_CASE("1 and 2 threads give the same bits over 1000 steps of 2e4 particles" 
     test::lattice(soil, 18, 4e-3, 5e-3);  // two lattices of 18 x 18 x 36, the second above the first
     test::lattice(soil, 18, 4e-3, 5e-3, 2);
     for (index_t i = soil.particles.size() / 2; i < soil.particles.size(); ++i) soil.particles.position_m(2, i) += 0.4;
+    // random velocities, so that grains collide everywhere, across every thread's boundary, and not
+    // only where the lattice lands on the floor
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> speed(-0.3, 0.3);
+    for (Eigen::Index i = 0; i < soil.particles.velocity_mps.cols(); ++i)
+      soil.particles.velocity_mps.col(i) = Vec3(speed(rng), speed(rng), speed(rng));
     soil.walls = walls::box(Vec3::Zero(), Vec3(0.2, 0.2, 1.0), 0b011111);
     soil.run(1000);
+    touching = soil.touching_pairs();
     used = soil.threads_used();
     rebuilds = soil.rebuild_count();
     dem::ParticleSet p = soil.particles;
@@ -123,19 +133,25 @@ TEST_CASE("1 and 2 threads give the same bits over 1000 steps of 2e4 particles" 
     p.spin_radps = test::by_id(soil, soil.particles.spin_radps);
     return p;
   };
-  int used1 = 0, used2 = 0;
-  std::size_t reb1 = 0, reb2 = 0;
+  int used1 = 0, used2 = 0, used3 = 0;
+  std::size_t reb1 = 0, reb2 = 0, reb3 = 0;
   const auto one = run(1, used1, reb1);
   const auto two = run(2, used2, reb2);
+  const auto three = run(3, used3, reb3);
   omp_set_num_threads(omp_get_num_procs());
   CHECK(one.size() >= 20000);
+  CHECK(touching > 200);  // at the end; the collisions are brief (about 15 steps), so many more over the run
   CHECK(used1 == 1);
   CHECK(used2 == 2);
+  CHECK(used3 == 3);
   CHECK(reb1 >= 4);  // the first build and at least 3 rebuilds
   CHECK(reb1 == reb2);
-  CHECK(same_bits(one.position_m, two.position_m));
-  CHECK(same_bits(one.velocity_mps, two.velocity_mps));
-  CHECK(same_bits(one.spin_radps, two.spin_radps));
+  CHECK(reb1 == reb3);
+  for (const auto* other : {&two, &three}) {
+    CHECK(same_bits(one.position_m, other->position_m));
+    CHECK(same_bits(one.velocity_mps, other->velocity_mps));
+    CHECK(same_bits(one.spin_radps, other->spin_radps));
+  }
 }
 
 template <class F>

@@ -1018,8 +1018,8 @@ class Soil {
         thread = omp_get_thread_num();
         threads = omp_get_num_threads();
 #endif
-        const auto first = static_cast<index_t>(n * thread / threads);
-        const auto last = static_cast<index_t>(n * (thread + 1) / threads);
+        const auto range_start = [&](int t) { return static_cast<index_t>(n * t / threads); };
+        const index_t first = range_start(thread), last = range_start(thread + 1);
         const auto lo = [](const contact::IndexPair& p) { return std::min(p.i, p.j); };
         const std::size_t q0 = first_pair(pp_, first, lo), q1 = first_pair(pp_, last, lo);
         if (threads > 1) {
@@ -1036,7 +1036,7 @@ class Soil {
               pair_block<true>(q, std::min(z, q + pair_block_size), boundary, Pass::shared, dt, min_fn);
           };
           if (thread + 1 < threads) shared_part(first, last, false);
-          if (thread > 0) shared_part(static_cast<index_t>(n * (thread - 1) / threads), first, true);
+          if (thread > 0) shared_part(range_start(thread - 1), first, true);
 #pragma omp barrier
         }
         for (index_t k = first; k < last; ++k) {
