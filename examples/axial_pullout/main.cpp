@@ -146,6 +146,7 @@ dem::Packing build_packing(const Options& o) {
     sim.soil.law.prepare();
     const double n_grown = dem::expand_radii(sim.soil, lo, hi, {.target_porosity = target_box, .stages = 100, .steps_per_stage = 60, .final_relaxations = 30},
                                        [&] { sim.step(); });
+    examples::stop_if_signalled("while the packing was built (radius expansion)");
     std::printf("  radius expansion: box porosity %.3f (target %.3f), coordination %.2f, %.0f s\n", n_grown, target_box,
                 dem::coordination_number(sim.soil), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     // the growth jams the frictionless grains before the porosity is reached, storing hundreds of
@@ -170,6 +171,7 @@ dem::Packing build_packing(const Options& o) {
         sim.soil.particles.spin_radps.setZero();
         for (int k = 0; k < 50; ++k) sim.step();
       }
+      examples::stop_if_signalled("while the packing was built (shrinking the radii)");
       ++shrinks;
     }
     std::printf("  pressure on the pipe %.0f kPa after the growth, %.1f kPa after %d shrinks of 0.1 %% (box porosity %.3f)\n", 1e-3 * stored,
@@ -182,6 +184,7 @@ dem::Packing build_packing(const Options& o) {
   // the unbalanced force is over the weight: deep in a packing the contact forces are tens of weights
   const auto r = dem::settle(sim.soil, {.max_time_s = expansion ? 1.0 : 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
                              [&] { sim.step(); }, progress);
+  examples::stop_if_signalled("while the packing was built");
   auto& p0 = sim.soil.particles;
   if (!expansion) p0.erase_if([&](index_t i) { return p0.position_m(2, i) > hi.z(); });
   // Paper 004: "the pipe and the surrounding particles were allowed to freely move under gravity".
@@ -200,6 +203,7 @@ dem::Packing build_packing(const Options& o) {
   sinking.prepare();
   const auto s = dem::settle(sinking.soil, {.max_time_s = 1.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
                              [&] { sinking.step(); }, progress);
+  examples::stop_if_signalled("while the pipe settled into the packing");
   const Eigen::VectorXd& u = sinking.pipe().displacements();
   double sank = 0;
   for (Eigen::Index k = 0; k < u.size() / 6; ++k) sank -= u[6 * k + 2] / static_cast<double>(u.size() / 6);
@@ -358,6 +362,7 @@ int main(int argc, char** argv) {
   Options o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    pipedem::io::install_stop_handlers();  // SIGINT, SIGTERM: a checkpoint in the coupled run, a clean exit before it
     examples::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& key = args.key();
@@ -432,6 +437,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     return 0;
+  } catch (const examples::Stopped& s) {
+    return examples::stopped_exit(s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -102,6 +103,27 @@ class Checkpoints {
   std::vector<char> observer_;  ///< a resumed run's observer state, as read, until track()
   std::function<void(pipedem::io::StateWriter&)> write_;
 };
+
+/// \brief A stop signal (SIGINT, SIGTERM) that arrived where there is no checkpoint to write: while
+/// the packing is poured or grown (dem::settle and dem::expand_radii return early), or in the
+/// triaxial test. Thrown by stop_if_signalled(), caught in main by stopped_exit(). Nothing is left
+/// half-written: the packing file is written only once the packing is built (and then through a
+/// temporary name), so the next run builds the packing afresh.
+struct Stopped : std::runtime_error {
+  Stopped(int signal, const char* phase) : std::runtime_error(phase), signal_number(signal) {}
+  int signal_number;
+};
+/// Throws Stopped if a stop signal has arrived (call after each phase that looks at the flag).
+inline void stop_if_signalled(const char* phase) {
+  if (const int s = pipedem::io::stop_signal()) throw Stopped(s, phase);
+}
+/// What main does with a Stopped: say where it stopped, and return 128 + the signal's number.
+inline int stopped_exit(const Stopped& s) {
+  std::printf("\nstopped by signal %d %s: no checkpoint (this phase cannot be resumed; the next run starts it afresh)\n",
+              s.signal_number, s.what());
+  std::fflush(stdout);
+  return 128 + s.signal_number;
+}
 
 /// Whether a run observed every `every` steps from its start has already observed a state at or
 /// after time `t_s`: a switch its observer throws once (friction on, bonds made; the laws are the

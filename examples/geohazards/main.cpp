@@ -277,6 +277,7 @@ int main(int argc, char** argv) {
   Options o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    pipedem::io::install_stop_handlers();  // SIGINT, SIGTERM: a checkpoint in the coupled run, a clean exit before it
     examples::Arguments args(argc, argv);
     bool width_given = false;
     while (args.next()) {
@@ -382,6 +383,8 @@ int main(int argc, char** argv) {
                                     {gauge + " strain at S8 (x 1.05 m)", r.s8, q.s8}},
                                    what);
     return 0;
+  } catch (const examples::Stopped& s) {
+    return examples::stopped_exit(s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

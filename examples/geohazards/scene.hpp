@@ -113,6 +113,7 @@ inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
   const double kinetic_ratio = slide ? 1e-3 : 1e-5, unbalanced_ratio = slide ? 0.15 : 0.05;
   const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = kinetic_ratio, .unbalanced_force_ratio = unbalanced_ratio, .min_time_s = 0.3},
                              [&] { soil.step(); }, examples::settle_progress(0.05));
+  examples::stop_if_signalled("while the packing was built");
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   return soil;
 }

@@ -83,6 +83,7 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
   for (;;) {
     for (const int k : {0, 1, 2, 3, lid}) piston(k);
     soil.step();
+    examples::stop_if_signalled("in the triaxial test's consolidation");
     if (soil.time_s() - t_start < 0.05 || soil.step_count() % 100 != 0) continue;
     bool at_pressure = true;
     for (int k = 0; k < 6; ++k) at_pressure = at_pressure && std::abs(pressure(k) - p3_pa) < 0.01 * p3_pa;
@@ -114,6 +115,7 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
   for (double from = 0; from < o.axial_strain - 1e-12;) {
     for (const int k : {0, 1, 2, 3}) piston(k);
     soil.step();
+    examples::stop_if_signalled("in the triaxial test's compression");
     const double strain = 1.0 - extent(2) / h0;
     s1_sum += 0.5 * (pressure(base) + pressure(lid)), s3_sum += lateral(), ++n;
     if (strain < from + interval) continue;

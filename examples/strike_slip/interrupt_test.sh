@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# A run sent SIGINT writes its outputs and a checkpoint and exits with 130; resumed from the
+# A run sent SIGINT while its packing is poured exits with 130 and leaves no packing file. A run
+# sent SIGINT in the coupled run writes its outputs and a checkpoint and exits with 130; resumed from the
 # checkpoint, it ends in the same state, bit for bit, as a run never interrupted (the key line's
 # strains at the full slip are compared as printed, to 6 significant digits, and the final pipe
 # profile and the series, which hold the first run's rows and then the resumed run's, byte for
@@ -12,6 +13,20 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 scene=(--width 0.2 --height 0.14 --grain-d 0.02 --slip 0.01)
+# SIGINT while the packing is poured: a clean exit with 130, and no packing file or checkpoint
+"$exe" "${scene[@]}" --out "$work/pour" > "$work/pour.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 2400); do
+  grep -q "settling:" "$work/pour.log" 2> /dev/null && break
+  sleep 0.05
+done
+kill -INT "$pid"
+rc=0
+wait "$pid" || rc=$?
+[ "$rc" -eq 130 ] || { echo "exit code $rc after SIGINT during the pour, expected 130"; exit 1; }
+grep -q "stopped by signal 2 while the packing was built" "$work/pour.log" || { echo "no word of the stop during the pour"; exit 1; }
+[ ! -e "$work/pour/packing.txt" ] && [ ! -e "$work/pour/checkpoint.bin" ] || { echo "a packing or checkpoint left by a stopped pour"; exit 1; }
+echo "stopped during the pour: exit 130, nothing written"
 "$exe" "${scene[@]}" --checkpoint-every 0.1 --out "$work/whole" > "$work/whole.log" 2>&1
 [ -s "$work/whole/checkpoint.bin" ] || { echo "no checkpoint written at the interval"; exit 1; }
 # built as the uninterrupted run was (a packing read back from its file renumbers the grains and

@@ -133,6 +133,7 @@ dem::Packing build_packing(const Options& o) {
   auto report = examples::settle_progress(0.05);
   const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
                              [&] { soil.step(); }, report);
+  examples::stop_if_signalled("while the packing was built");
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   const double coordination = dem::coordination_number(soil);
   auto& p = soil.particles;
@@ -358,6 +359,7 @@ int main(int argc, char** argv) {
   Options o;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    pipedem::io::install_stop_handlers();  // SIGINT, SIGTERM: a checkpoint in the coupled run, a clean exit before it
     examples::Arguments args(argc, argv);
     while (args.next()) {
       const std::string& key = args.key();
@@ -441,6 +443,8 @@ int main(int argc, char** argv) {
       }
     }
     return 0;
+  } catch (const examples::Stopped& s) {
+    return examples::stopped_exit(s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

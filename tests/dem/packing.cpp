@@ -3,6 +3,7 @@
 // expansion against their targets.
 #include <doctest/doctest.h>
 
+#include <csignal>
 #include <random>
 #include <sstream>
 
@@ -218,6 +219,36 @@ TEST_CASE("radius expansion reaches the target porosity in a closed box") {
   CHECK(1.0 - v / (hi - lo).prod() == doctest::Approx(0.41).epsilon(1e-9));
   CHECK(soil.gravity_mps2.norm() == doctest::Approx(9.81).epsilon(0.01));
   CHECK_THROWS_AS(dem::expand_radii(soil, lo, hi, {.target_porosity = 0.2}), input_error);
+}
+
+TEST_CASE("a stop signal ends deposition and radius expansion early") {
+  // the flag as the signal handler sets it (io/stop_signal.hpp; the handlers are tested in tests/io)
+  Settling soil;
+  configure(soil);
+  const Vec3 lo(0, 0, 0), hi(0.08, 0.08, 0.08);
+  soil.walls = walls::box(lo, hi);
+  dem::CloudSettings s{.lo_m = lo, .hi_m = hi, .solid_fraction = 0.25};
+  dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(0.008, 0.012), s);
+  auto solid = [&] {
+    double v = 0;
+    for (std::size_t i = 0; i < soil.particles.size(); ++i) v += std::pow(soil.particles.radius_m[static_cast<Eigen::Index>(i)], 3);
+    return 4.0 / 3.0 * pi * v;
+  };
+  const double start = solid(), target = (1.0 - 0.41) * (hi - lo).prod();
+  io::detail::stop_signal_received = SIGINT;
+  const auto r = dem::settle(soil, {.max_time_s = 3.0, .check_every = 50});
+  const double n = dem::expand_radii(soil, lo, hi, {.target_porosity = 0.41, .stages = 10, .steps_per_stage = 30});
+  io::clear_stop_signal();
+  CHECK(r.stopped);
+  CHECK_FALSE(r.converged);
+  CHECK(r.steps == 50);  // at the first check
+  CHECK(soil.step_count() == 50 + 30);  // the first stage of the growth, no relaxation rounds
+  CHECK(solid() == doctest::Approx(start + (target - start) / 10).epsilon(1e-9));
+  CHECK(n > 0.41);
+  CHECK(soil.gravity_mps2.norm() == doctest::Approx(9.81).epsilon(0.01));  // restored
+  const auto again = dem::settle(soil, {.max_time_s = 0.01, .check_every = 50});  // the flag cleared: to the end
+  CHECK_FALSE(again.stopped);
+  CHECK(again.time_s >= 0.01);
 }
 
 }  // namespace packing_test

@@ -11,6 +11,7 @@
 #include "pipedem/core/errors.hpp"
 #include "pipedem/core/types.hpp"
 #include "pipedem/dem/packing/packing_measures.hpp"
+#include "pipedem/io/stop_signal.hpp"
 
 namespace pipedem::dem {
 
@@ -38,6 +39,7 @@ struct SettleReport {
   std::size_t steps = 0;
   double kinetic_energy_ratio = 0.0, unbalanced_force_ratio = 0.0;
   bool converged = false;
+  bool stopped = false;  ///< a stop signal ended it early (io::install_stop_handlers())
 };
 
 /// The two ratios of SettleCriteria for the soil's present state.
@@ -57,7 +59,8 @@ std::pair<double, double> rest_ratios(const SoilT& soil) {
 
 /// \brief Step until the soil is at rest by `c` or max_time_s has passed. `step()` advances one
 /// step (the soil's own by default; a coupled simulator's for a scene with a pipe); `progress`
-/// sees the report at every check.
+/// sees the report at every check. After io::install_stop_handlers(), SIGINT or SIGTERM ends it at
+/// the next check, with `stopped` set.
 template <class SoilT, class Step, class Progress>
 SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step, Progress&& progress) {
   c.validate();
@@ -72,7 +75,8 @@ SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step, Progress&
     r.converged = r.time_s >= c.min_time_s && r.kinetic_energy_ratio < c.kinetic_energy_ratio &&
                   r.unbalanced_force_ratio < c.unbalanced_force_ratio;
     progress(r);
-    if (r.converged || r.time_s >= c.max_time_s) return r;
+    r.stopped = io::stop_signal() != 0;
+    if (r.converged || r.stopped || r.time_s >= c.max_time_s) return r;
   }
 }
 template <class SoilT, class Step>
@@ -107,7 +111,8 @@ struct ExpansionSettings {
 /// would not take it (a grain flying free). Expand without friction to reach a dense target (the
 /// jamming density of frictional spheres is about 0.55-0.6 solid) and switch it on afterwards.
 /// Gravity is restored at the end; settle() then brings the packing to rest under it. Returns the
-/// porosity reached in the box.
+/// porosity reached in the box. After io::install_stop_handlers(), SIGINT or SIGTERM ends it after
+/// the stage or round it is in (the caller asks io::stop_signal()).
 /// `step()` advances one step (the soil's own by default; a coupled simulator's to expand around a
 /// pipe held still).
 template <class SoilT, class Step>
@@ -130,8 +135,9 @@ double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const Expansion
     soil.time_step.time_step_s = 0.0;
     soil.particles_changed();
     for (std::size_t k = 0; k < e.steps_per_stage; ++k) step();
+    if (io::stop_signal() != 0) break;
   }
-  for (int round = 0; round < e.final_relaxations; ++round) {
+  for (int round = 0; round < e.final_relaxations && io::stop_signal() == 0; ++round) {
     soil.particles.velocity_mps.setZero();
     soil.particles.spin_radps.setZero();
     for (std::size_t k = 0; k < e.steps_per_stage; ++k) step();
