@@ -79,39 +79,52 @@ inline Soil make_soil(const Options& o) {
   return soil;
 }
 
+/// How pour() deposits the ground: the step, the cloud's size, and when the packing counts as at rest.
+struct PourSettings {
+  double step_fraction = 0.2;     ///< of the stable step
+  double settled_fraction = 0.6;  ///< the solid fraction the cloud's height is sized for (the grains above the ground are removed)
+  double kinetic_energy_ratio = 1e-5, unbalanced_force_ratio = 0.05;  ///< at rest (dem::SettleCriteria)
+};
+
+/// \brief The pour of a hazard's ground. The landslide's (53,000 grains, the paper's full width)
+/// differs, to keep its default run within 5 minutes on 2 cores (its pour 46 s instead of 138 s,
+/// 2026-12-21); the other hazards' pours stay as they were measured:
+/// - 0.4 of the stable step instead of 0.2: a deposition needs stability, not accuracy (porosity
+///   0.507 against 0.504);
+/// - a cloud sized for a settled solid fraction of 0.55 instead of 0.6 (60,600 grains poured
+///   instead of 66,000);
+/// - at rest at a kinetic energy ratio of 1e-3 and an unbalanced force of 0.15 instead of 1e-5
+///   and 0.05 (0.70 s of deposition instead of 0.95 s with 1e-4, 1.13 s with 1e-5). Its last
+///   motions would not survive the run anyway: loaded into the run's stiffer contacts the packing
+///   jumps apart (rms speed 0.18 m/s at 0.05 s) and collapses.
+inline PourSettings pour_settings(const std::string& hazard) {
+  if (hazard == "landslide") return {.step_fraction = 0.4, .settled_fraction = 0.55, .kinetic_energy_ratio = 1e-3, .unbalanced_force_ratio = 0.15};
+  return {};
+}
+
 /// Random cloud, deposition under gravity into the box [lo, hi] (walls on five sides, open at
 /// the top; hi.z the ground's height): local damping 0.7, no bonds yet, the grains 25x softer so
-/// that the step is 5x longer (the overlaps at rest reach about 2 % of a radius at the floor).
-/// Returns the soil at rest, grains above the height not yet removed.
+/// that the step is 5x longer (the overlaps at rest reach about 2 % of a radius at the floor); the
+/// rest as pour_settings(o.hazard). Returns the soil at rest, grains above the height not yet removed.
 inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
+  const PourSettings settings = pour_settings(o.hazard);
   Soil soil = make_soil(o);
   soil.integrator.coefficient = 0.7;
   soil.law.young_modulus_pa /= 25.0;
   soil.wall_law->young_modulus_pa /= 25.0;
   soil.law.friction_angle_deg = o.deposition_friction_deg;
   if (o.deposition_friction_deg < phi_micro) soil.rolling = {};
-  const double height = hi.z();
-  // the landslide's ground (53,000 grains, the paper's full width) is poured at 0.4 of the stable
-  // step instead of 0.2 (a deposition needs stability, not accuracy: its porosity 0.507 against
-  // 0.504, 2026-12-21) and from a cloud sized for a settled solid fraction of 0.55 instead of 0.6
-  // (the grains above the ground's height are removed: 60,600 poured instead of 66,000), to keep
-  // its default run within 5 minutes on 2 cores (its pour, with the stop below, 46 s instead of
-  // 138 s); the other hazards' pours stay as they were measured
-  const bool slide = o.hazard == "landslide";
-  if (slide) soil.time_step.recommended_fraction = 0.4;
-  const double cloud_fraction = 0.33, settled_fraction = slide ? 0.55 : 0.6;
-  const Vec3 cloud_hi(hi.x(), hi.y(), height * settled_fraction / cloud_fraction);
+  soil.time_step.recommended_fraction = settings.step_fraction;
+  const double cloud_fraction = 0.33;
+  const Vec3 cloud_hi(hi.x(), hi.y(), hi.z() * settings.settled_fraction / cloud_fraction);
   soil.walls = walls::box(lo, cloud_hi, 0b011111);
   dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = 2650.0, .seed = o.seed};
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               hi.x() - lo.x(), hi.y() - lo.y(), cloud_hi.z());
-  // The landslide's deposition also stops sooner: at a kinetic energy ratio of 1e-3 and an
-  // unbalanced force of 0.15 instead of 1e-5 and 0.05 (0.70 s of deposition instead of 0.95 s with
-  // 1e-4, 1.13 s with 1e-5). Its last motions would not survive the run anyway: loaded into the
-  // run's stiffer contacts the packing jumps apart (rms speed 0.18 m/s at 0.05 s) and collapses.
-  const double kinetic_ratio = slide ? 1e-3 : 1e-5, unbalanced_ratio = slide ? 0.15 : 0.05;
-  const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = kinetic_ratio, .unbalanced_force_ratio = unbalanced_ratio, .min_time_s = 0.3},
+  const auto r = dem::settle(soil,
+                             {.max_time_s = 2.0, .kinetic_energy_ratio = settings.kinetic_energy_ratio,
+                              .unbalanced_force_ratio = settings.unbalanced_force_ratio, .min_time_s = 0.3},
                              [&] { soil.step(); }, examples::settle_progress(0.05));
   examples::stop_if_signalled("while the packing was built");
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
