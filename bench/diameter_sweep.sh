@@ -14,7 +14,9 @@
 # Writes <out>/diameter_sweep.csv (one row per diameter), <out>/runs.txt (one line per run) and a PNG
 # of the means' difference from the finest against the wall time per run (packing included);
 # docs/accuracy.md shows them. Not part of CI.
-#   SEEDS="1 2 3" [EXAMPLE=fault_types] bash bench/diameter_sweep.sh [build dir, default build/release] [out dir, default out/diameter_sweep]
+# DIAMETERS replaces the sizes, EXTRA_ARGS adds options to every run (strike_slip --scale-springs:
+# the springs scaled with the grain size, the same soil continuum at every size).
+#   SEEDS="1 2 3" [EXAMPLE=fault_types] [DIAMETERS="..."] [EXTRA_ARGS="..."] bash bench/diameter_sweep.sh [build dir, default build/release] [out dir, default out/diameter_sweep]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -33,6 +35,9 @@ case "$example" in
     titles=("reverse-fault scene" "peak moment, foot wall" "peak moment, hanging wall" "axial force") ;;
   *) echo "EXAMPLE: strike_slip or fault_types"; exit 2 ;;
 esac
+diameters=${DIAMETERS:-$diameters}  # DIAMETERS="0.02 0.01": other sizes
+read -r -a extra <<< "${EXTRA_ARGS:-}"   # EXTRA_ARGS="--scale-springs": more options for every run
+scene+=("${extra[@]}")
 exe="$build/examples/$example/$example"
 [ -x "$exe" ] || { echo "build $exe first (cmake --build $build --target $example)"; exit 2; }
 mkdir -p "$out"
@@ -71,7 +76,7 @@ set grid
 set key bottom left
 set xlabel 'wall time per run, packing included [s]'
 set ylabel '|ensemble mean - finest mean| / finest mean'
-set title '${titles[0]}: key numbers against grain diameter'
+set title '${titles[0]}${EXTRA_ARGS:+ (${EXTRA_ARGS})}: key numbers against grain diameter'
 set key title 'bars: standard error; labels: d in mm'
 # columns: 5 wall per run; the first three keys 6-9, 10-13, 14-17 (value, se, difference, its se)
 plot 'diameter_sweep.csv' every ::1 using 5:(abs(\$8) > 0 ? abs(\$8) : 1/0):9 with yerrorlines pt 7 title '${titles[1]}', \\

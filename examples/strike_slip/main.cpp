@@ -7,7 +7,11 @@
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE] [--seed 7]
 //               [--dt-fraction 0.2] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
-//               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--small-displacement] [--full]
+//               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--small-displacement] [--scale-springs] [--full]
+//
+// --scale-springs scales the springs and dashpots from the paper's 1 cm grains to --grain-d (kn, kt
+// as d, cn, ct as d^2, k_r as d^3), so that the soil is the same continuum at any grain size
+// (spring_scale()); without it they are as printed, and a coarser grain is a softer soil.
 //
 // --small-displacement takes paper 001's linear pipe (F = K u + C u' + M u'', its eq. 3) instead of
 // the corotational beam: no stretching from the S the slip bends the held pipe into.
@@ -74,6 +78,9 @@ struct Options {
   examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false, energy = false;
   bool small_displacement = false;  ///< the paper's linear pipe instead of the corotational one
+  /// the springs and dashpots scaled from the paper's 1 cm grains to --grain-d, so that the soil is
+  /// the same continuum at any grain size (scaled_springs() says how); off: as printed
+  bool scale_springs = false;
 };
 
 // paper 001, table 1
@@ -83,12 +90,23 @@ constexpr double grain_density = 2500.0, slip_rate = 0.05, pipe_d = 0.05;
 constexpr double pipe_t = 0.005, pipe_density = 1400.0;
 constexpr int elements = 16;
 
-Law paper_law() {
+/// \brief The factor the paper's springs take at grain size d under --scale-springs (1 otherwise):
+/// s = d / 1 cm. A packing of spheres with contact springs kn has a modulus of order kn / d (each
+/// grain a spring of kn over a length d, on an area d^2), so with the springs as printed, finer
+/// grains make a stiffer soil, and a sweep in d changes the material as well as the resolution.
+/// With kn and kt times s, the modulus stays the paper's; with cn and ct times s^2 (sqrt(m k) goes
+/// as d^2) the restitution does; with k_r times s^3 the rolling spring keeps its ratio to kn r^2;
+/// the overlap under a stress sigma, sigma d^2 / kn over d, stays sigma over the modulus. What is
+/// left that changes with d is the grains' count across the pipe: the resolution.
+double spring_scale(const Options& o) { return o.scale_springs ? o.grain_d_m / 0.01 : 1.0; }
+
+Law paper_law(const Options& o) {
+  const double s = spring_scale(o);
   Law law;
-  law.normal_stiffness_npm = 1.0e2;
-  law.tangential_stiffness_npm = 3.0e1;
-  law.normal_damping_nspm = 0.30;
-  law.tangential_damping_nspm = 0.17;
+  law.normal_stiffness_npm = 1.0e2 * s;
+  law.tangential_stiffness_npm = 3.0e1 * s;
+  law.normal_damping_nspm = 0.30 * s * s;
+  law.tangential_damping_nspm = 0.17 * s * s;
   law.friction_coefficient = 0.5;
   law.no_tension = true;  // "the effects of tension are not considered"
   return law;
@@ -96,12 +114,14 @@ Law paper_law() {
 // k_r 30 N m/rad as printed (it sets the time step, REFERENCES.md); alpha is not given (an option);
 // B in M_max = alpha B F_n is taken as the mean radius of the pair (the paper says "contact area",
 // which cannot be: REFERENCES.md)
-Rolling paper_rolling(const Options& o) { return {.rolling_stiffness_nm_per_rad = 30.0, .coefficient = o.rolling_alpha}; }
+Rolling paper_rolling(const Options& o) {
+  return {.rolling_stiffness_nm_per_rad = 30.0 * std::pow(spring_scale(o), 3), .coefficient = o.rolling_alpha};
+}
 
 template <class S>
 S make_soil(const Options& o) {
   S soil;
-  soil.law = paper_law();
+  soil.law = paper_law(o);
   soil.rolling = paper_rolling(o);
   soil.periodic = {-0.5 * o.width_m, 0.5 * o.width_m};
   soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
@@ -200,7 +220,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   // the ends move with their blocks (paper: "displacements along the strike direction are
   // constrained at the two extreme nodes"); stiffness-proportional damping 2e-4 s (the paper
   // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
-  typename Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
+  typename Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(o), {}};
   setup.beam_every = o.beam_every;
   sim.set_pipe(setup);
   sim.prepare();
@@ -251,7 +271,8 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
     nodes.add(s);
     if (slip > 0) force_curve.push_back({slip, f});
     // the particle force per node at a quarter, half, three quarters and all of the slip (fig. 5)
-    if (profile <= 4 && slip >= 0.25 * profile * o.slip_m - 1e-9) {
+    // (within half a step's slip: the run ends within half a step of the slip's end, on either side)
+    if (profile <= 4 && slip >= 0.25 * profile * o.slip_m - slip_rate * s.soil.dt_s()) {
       coupling::write_pipe_loads(o.out + "/pipe_loads_" + std::to_string(25 * profile) + ".csv", s);
       ++profile;
     }
@@ -381,10 +402,12 @@ int main(int argc, char** argv) {
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--energy") o.energy = true;
       else if (key == "--small-displacement") o.small_displacement = true;
+      else if (key == "--scale-springs") o.scale_springs = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --seed, "
-                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --small-displacement, --full");
+                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --small-displacement, "
+                                         "--scale-springs, --full");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
@@ -394,10 +417,13 @@ int main(int argc, char** argv) {
     if (!(o.height_m > pipe_d + 4 * o.grain_d_m)) throw input_error("--height", o.height_m, "> D + 4 grain diameters (the pipe buried)");
     if (!(o.width_m > pipe_d + 2 * o.slip_m + 4 * o.grain_d_m)) throw input_error("--width", o.width_m, "> D + 2 slip + 4 grain diameters");
     std::filesystem::create_directories(o.out);
-    std::printf("strike_slip (paper 001): box %.2f x %.2f m (periodic along y), ground %.3f m of %.0f mm grains of %.0f kg/m^3, kn 100 N/m, "
-                "kt 30 N/m, cn 0.30, ct 0.17 N s/m, mu 0.5, k_r 30 N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d %s elements "
+    const Law law = paper_law(o);
+    std::printf("strike_slip (paper 001): box %.2f x %.2f m (periodic along y), ground %.3f m of %.1f mm grains of %.0f kg/m^3, kn %.4g N/m, "
+                "kt %.4g N/m, cn %.4g, ct %.4g N s/m (%s), mu 0.5, k_r %.4g N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d %s elements "
                 "at z = %.3f m; slip %.0f mm at %.0f mm/s\n",
-                o.length_m, o.width_m, o.height_m, 1e3 * o.grain_d_m, grain_density, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
+                o.length_m, o.width_m, o.height_m, 1e3 * o.grain_d_m, grain_density, law.normal_stiffness_npm, law.tangential_stiffness_npm,
+                law.normal_damping_nspm, law.tangential_damping_nspm, o.scale_springs ? "scaled from 1 cm grains" : "as printed",
+                paper_rolling(o).rolling_stiffness_nm_per_rad, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
                 elements, o.small_displacement ? "small-displacement" : "corotational", pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
