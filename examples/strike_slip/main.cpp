@@ -79,7 +79,7 @@ struct Options {
   bool check = false, check_error = false, energy = false;
   bool small_displacement = false;  ///< the paper's linear pipe instead of the corotational one
   /// the springs and dashpots scaled from the paper's 1 cm grains to --grain-d, so that the soil is
-  /// the same continuum at any grain size (scaled_springs() says how); off: as printed
+  /// the same continuum at any grain size (spring_scale() says how); off: as printed
   bool scale_springs = false;
 };
 
