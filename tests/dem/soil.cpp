@@ -116,12 +116,7 @@ TEST_CASE("1, 2 and 3 threads give the same bits over 1000 steps of 2e4 particle
     test::lattice(soil, 18, 4e-3, 5e-3);  // two lattices of 18 x 18 x 36, the second above the first
     test::lattice(soil, 18, 4e-3, 5e-3, 2);
     for (index_t i = soil.particles.size() / 2; i < soil.particles.size(); ++i) soil.particles.position_m(2, i) += 0.4;
-    // random velocities, so that grains collide everywhere, across every thread's boundary, and not
-    // only where the lattice lands on the floor
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> speed(-0.3, 0.3);
-    for (Eigen::Index i = 0; i < soil.particles.velocity_mps.cols(); ++i)
-      soil.particles.velocity_mps.col(i) = Vec3(speed(rng), speed(rng), speed(rng));
+    test::random_velocities(soil, 0.3, 3);  // collisions across every thread's boundary
     soil.walls = walls::box(Vec3::Zero(), Vec3(0.2, 0.2, 1.0), 0b011111);
     soil.run(1000);
     touching = soil.touching_pairs();

@@ -29,10 +29,7 @@ void check_same_bits(Configure configure, int steps) {
     test::lattice(soil, 12, 4e-3, 5e-3);
     test::lattice(soil, 12, 4e-3, 5e-3, 2);
     for (index_t i = soil.particles.size() / 2; i < soil.particles.size(); ++i) soil.particles.position_m(2, i) += 0.25;
-    std::mt19937 rng(3);  // random velocities: collisions across every thread's boundary
-    std::uniform_real_distribution<double> speed(-0.3, 0.3);
-    for (Eigen::Index i = 0; i < soil.particles.velocity_mps.cols(); ++i)
-      soil.particles.velocity_mps.col(i) = Vec3(speed(rng), speed(rng), speed(rng));
+    test::random_velocities(soil, 0.3, 3);  // collisions across every thread's boundary
     soil.walls = walls::box(Vec3::Zero(), Vec3(0.14, 0.14, 0.7), 0b011111);
     soil.run(static_cast<std::size_t>(steps));
     used = soil.threads_used();

@@ -25,6 +25,16 @@ Vec3 lattice(SoilT& soil, int n, double r_min, double r_max, unsigned seed = 1, 
   return size;
 }
 
+/// Every particle a velocity with components uniform in [-v, v] m/s (seeded), so that grains
+/// collide everywhere, not only where a falling lattice lands.
+template <class SoilT>
+void random_velocities(SoilT& soil, double v_mps, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> speed(-v_mps, v_mps);
+  for (Eigen::Index i = 0; i < soil.particles.velocity_mps.cols(); ++i)
+    soil.particles.velocity_mps.col(i) = Vec3(speed(rng), speed(rng), speed(rng));
+}
+
 }  // namespace pipedem::test
 
 namespace pipedem::test {
