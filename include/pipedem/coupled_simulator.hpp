@@ -29,6 +29,7 @@
 #include "pipedem/ground/concepts.hpp"
 #include "pipedem/ground/still.hpp"
 #include "pipedem/io/atomic_file.hpp"
+#include "pipedem/io/checkpoint_file.hpp"
 #include "pipedem/io/progress.hpp"
 #include "pipedem/io/state_archive.hpp"
 #include "pipedem/io/stop_signal.hpp"
@@ -299,19 +300,16 @@ class Simulator {
   /// bit for bit.
   /// An observer may call it (it only reads), for checkpoints at chosen intervals. `extra(writer)`
   /// appends what else the run needs to go on as it would have (an observer's peaks, its series so
-  /// far), read back by the same callable given to load_checkpoint.
+  /// far), read back by the same callable given to load_checkpoint. `kind` is the file's first line
+  /// (a program that checkpoints more than one phase can name each).
+  static constexpr const char* checkpoint_kind = "pipedem-checkpoint 1";
   template <class Extra>
-  void save_checkpoint(const std::filesystem::path& path, Extra&& extra) const {
+  void save_checkpoint(const std::filesystem::path& path, Extra&& extra, const std::string& kind = checkpoint_kind) const {
     if (!prepared_) throw input_error("checkpoint", path.string(), "a prepared simulator (call prepare() or step() first)");
-    io::AtomicFile f(path);
-    auto& o = f.stream();
-    o << checkpoint_magic << '\n';
-    io::StateWriter w(o);
-    std::string signature = checkpoint_signature();
-    w(signature);
-    const_cast<Simulator*>(this)->state(w);  // state() lists the members for both directions; the writer only reads them
-    extra(w);
-    f.commit();
+    io::write_checkpoint(path, kind, checkpoint_signature(), [&](io::StateWriter& w) {
+      const_cast<Simulator*>(this)->state(w);  // state() lists the members for both directions; the writer only reads them
+      extra(w);
+    });
   }
   void save_checkpoint(const std::filesystem::path& path) const {
     save_checkpoint(path, [](io::StateWriter&) {});
@@ -319,28 +317,20 @@ class Simulator {
   /// \brief Reads a checkpoint of save_checkpoint() into this simulator, which must be built from the
   /// same scene (the same composed type; the laws and settings come from the code), and then what
   /// `extra(reader)` reads (the same list save_checkpoint's `extra` wrote). Throws input_error naming
-  /// the file on a file of another type or a short or damaged file.
+  /// the file on a file of another type or kind or a short or damaged file.
   template <class Extra>
-  void load_checkpoint(const std::filesystem::path& path, Extra&& extra) {
+  void load_checkpoint(const std::filesystem::path& path, Extra&& extra, const std::string& kind = checkpoint_kind) {
     if (!prepared_) prepare();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw input_error("checkpoint", path.string(), "a readable file");
-    std::string magic;
-    if (!std::getline(in, magic) || magic != checkpoint_magic) throw input_error("checkpoint", path.string(), std::string("a file starting '") + checkpoint_magic + "'");
-    io::StateReader r(in, path.string());
-    std::string signature;
-    r(signature);
-    if (signature != checkpoint_signature())
-      throw input_error("checkpoint", path.string(), "a checkpoint of the same Simulator type (it holds " + signature.substr(0, 120) + ")");
-    state(r);
-    extra(r);
+    io::read_checkpoint(path, kind, checkpoint_signature(), [&](io::StateReader& r) {
+      state(r);
+      extra(r);
+    });
   }
   void load_checkpoint(const std::filesystem::path& path) {
     load_checkpoint(path, [](io::StateReader&) {});
   }
 
  private:
-  static constexpr const char* checkpoint_magic = "pipedem-checkpoint 1";
   static std::string checkpoint_signature() { return typeid(Simulator).name(); }
 
   template <class Archive>

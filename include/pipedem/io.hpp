@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// \brief Module header: atomic output files, CSV tables, VTK series (and their .pvd lists), parameter files, the progress line, state archives for checkpoints.
+/// \brief Module header: atomic output files, CSV tables, VTK series (and their .pvd lists), parameter files, the progress line, state archives and the checkpoint file around them.
 #include "pipedem/io/atomic_file.hpp"
+#include "pipedem/io/checkpoint_file.hpp"
 #include "pipedem/io/csv.hpp"
 #include "pipedem/io/gnuplot.hpp"
 #include "pipedem/io/parameter_file.hpp"

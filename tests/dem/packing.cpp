@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <csignal>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -249,6 +251,113 @@ TEST_CASE("a stop signal ends deposition and radius expansion early") {
   const auto again = dem::settle(soil, {.max_time_s = 0.01, .check_every = 50});  // the flag cleared: to the end
   CHECK_FALSE(again.stopped);
   CHECK(again.time_s >= 0.01);
+}
+
+TEST_CASE("a deposition stopped at a check and resumed from a soil checkpoint ends as the uninterrupted one") {
+  const auto path = std::filesystem::temp_directory_path() / "pipedem_pour_checkpoint.bin";
+  const dem::SettleCriteria c{.max_time_s = 0.15, .kinetic_energy_ratio = 1e-9, .check_every = 50};
+  auto pour = [] {  // the scene as the code builds it: the same cloud each time
+    Settling soil;
+    configure(soil);
+    const Vec3 lo(0, 0, 0), hi(0.08, 0.08, 0.16);
+    soil.walls = walls::box(lo, hi, 0b011111);
+    dem::CloudSettings s{.lo_m = lo, .hi_m = hi, .solid_fraction = 0.2};
+    dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(0.008, 0.012), s);
+    return soil;
+  };
+  Settling whole = pour();
+  const auto reference = dem::settle(whole, c);
+  // stopped at the fifth check, as a stop signal stops it; the checkpoint written after the return
+  Settling first = pour();
+  int checks = 0;
+  const auto stopped = dem::settle(first, c, [&] { first.step(); }, [&](const dem::SettleReport&) {
+    if (++checks == 5) io::detail::stop_signal_received = SIGTERM;
+  });
+  io::clear_stop_signal();
+  REQUIRE(stopped.stopped);
+  REQUIRE(stopped.steps == 250);
+  dem::save_checkpoint(first, path, [&](io::StateWriter& w) { w(stopped); });
+  CHECK(dem::is_soil_checkpoint(path));
+  // a scene built afresh, its state and the report read back
+  Settling resumed = pour();
+  dem::SettleReport from;
+  dem::load_checkpoint(resumed, path, [&](io::StateReader& r) { r(from); });
+  CHECK(resumed.step_count() == 250);
+  const auto rest = dem::settle(resumed, c, [&] { resumed.step(); }, [](const dem::SettleReport&) {}, from);
+  CHECK_FALSE(rest.stopped);
+  CHECK(rest.steps == reference.steps);
+  CHECK(rest.time_s == reference.time_s);
+  CHECK(rest.kinetic_energy_ratio == reference.kinetic_energy_ratio);
+  CHECK(resumed.step_count() == whole.step_count());
+  // sliding contacts carry their springs through the checkpoint: every bit of every grain the same
+  std::size_t springs = 0;
+  for (const auto& h : whole.particle_contacts().history) springs += h.spring_m.squaredNorm() > 0.0;
+  CHECK(springs > 20);
+  CHECK((resumed.particles.position_m.array() == whole.particles.position_m.array()).all());
+  CHECK((resumed.particles.velocity_mps.array() == whole.particles.velocity_mps.array()).all());
+  CHECK((resumed.particles.spin_radps.array() == whole.particles.spin_radps.array()).all());
+  // without the report the time would restart: the settling runs max_time_s again
+  Settling restarted = pour();
+  dem::load_checkpoint(restarted, path, [&](io::StateReader& r) { r(from); });
+  CHECK(dem::settle(restarted, c).steps == reference.steps);  // counted afresh: as many more steps
+  CHECK(restarted.step_count() == 250 + reference.steps);
+  // a file of another kind, or of another soil type, is refused
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "pipedem-checkpoint 1\n";
+  }
+  CHECK_FALSE(dem::is_soil_checkpoint(path));
+  CHECK_THROWS_AS(dem::load_checkpoint(resumed, path, [](io::StateReader&) {}), input_error);
+  dem::save_checkpoint(first, path, [](io::StateWriter&) {});
+  dem::Soil<contact::LinearSpringDashpot> other;
+  CHECK_THROWS_WITH_AS(dem::load_checkpoint(other, path, [](io::StateReader&) {}), doctest::Contains("same composed type"), input_error);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a radius expansion stopped after a stage or a round and resumed from a soil checkpoint ends as the uninterrupted one") {
+  const auto path = std::filesystem::temp_directory_path() / "pipedem_expansion_checkpoint.bin";
+  const Vec3 lo(0, 0, 0), hi(0.08, 0.08, 0.08);
+  const dem::ExpansionSettings e{.target_porosity = 0.45, .stages = 6, .steps_per_stage = 40, .final_relaxations = 3};
+  auto cloud = [&] {
+    Settling soil;
+    configure(soil);
+    soil.law.friction_coefficient = 0.0;
+    soil.walls = walls::box(lo, hi);
+    dem::CloudSettings s{.lo_m = lo, .hi_m = hi, .solid_fraction = 0.25};
+    dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(0.008, 0.012), s);
+    return soil;
+  };
+  Settling whole = cloud();
+  const double n_whole = dem::expand_radii(whole, lo, hi, e);
+  // stopped after the 4th stage, then after the 2nd round (the flag raised one end before: the
+  // expansion looks at it as each stage or round ends)
+  for (const int stop_after : {3, 7}) {
+    CAPTURE(stop_after);
+    Settling first = cloud();
+    dem::ExpansionProgress last;
+    int ends = 0;
+    dem::expand_radii(first, lo, hi, e, [&] { first.step(); }, [&](const dem::ExpansionProgress& p) {
+      last = p;
+      if (++ends == stop_after) io::detail::stop_signal_received = SIGINT;
+    });
+    io::clear_stop_signal();
+    REQUIRE(last.stopped);
+    CHECK(last.stages_done == std::min(stop_after + 1, 6));
+    CHECK(last.rounds_done == std::max(stop_after + 1 - 6, 0));
+    dem::save_checkpoint(first, path, [&](io::StateWriter& w) { w(last); });
+    Settling resumed = cloud();
+    dem::ExpansionProgress from;
+    dem::load_checkpoint(resumed, path, [&](io::StateReader& r) { r(from); });
+    const double n = dem::expand_radii(resumed, lo, hi, e, [&] { resumed.step(); }, [](const dem::ExpansionProgress&) {}, from);
+    CHECK(n == n_whole);
+    CHECK(resumed.step_count() == whole.step_count());
+    CHECK(resumed.step_count() == 9 * 40);
+    CHECK((resumed.particles.radius_m.array() == whole.particles.radius_m.array()).all());
+    CHECK((resumed.particles.position_m.array() == whole.particles.position_m.array()).all());
+    CHECK((resumed.particles.velocity_mps.array() == whole.particles.velocity_mps.array()).all());
+    CHECK(resumed.gravity_mps2 == whole.gravity_mps2);
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace packing_test

@@ -390,6 +390,9 @@ class Soil {
   void state(Archive& ar) {
     ar(particles, walls, time_step.time_step_s, steps_, rebuilds_, time_s_, setup_limit_s_, wall_travel_m_, inv_mass_, reference_,
        wall_reference_, pp_, wp_, candidates_, index_of_id_);
+    // the skin a search chose at the first prepare (from the radii then: a soil read back is prepared
+    // on what its code builds, a pour's cloud before the radii grew, say)
+    if constexpr (requires { search.skin; }) ar(search.skin);
     if constexpr (tracks_energy) ar(energy_);
     prepared_size_ = particles.size();
     // the per-pair scratch follows the lists read (a restored list need not have the size of the

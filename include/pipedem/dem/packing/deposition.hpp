@@ -37,6 +37,7 @@ struct SettleCriteria {
 struct SettleReport {
   double time_s = 0.0;  ///< simulated time spent settling
   std::size_t steps = 0;
+  double start_time_s = 0.0;  ///< the soil's time when settling began [s]
   double kinetic_energy_ratio = 0.0, unbalanced_force_ratio = 0.0;
   bool converged = false;
   bool stopped = false;  ///< a stop signal ended it early (io::install_stop_handlers())
@@ -61,16 +62,21 @@ std::pair<double, double> rest_ratios(const SoilT& soil) {
 /// step (the soil's own by default; a coupled simulator's for a scene with a pipe); `progress`
 /// sees the report at every check. After io::install_stop_handlers(), SIGINT or SIGTERM ends it at
 /// the next check, with `stopped` set.
+/// To go on with a settling stopped at one of its checks, read the soil's state back (a checkpoint
+/// written in `progress` or after the return: dem/soil_checkpoint.hpp) and give that check's report
+/// as `from`: the run continues as if it had never stopped, bit for bit. A report with no steps
+/// starts afresh.
 template <class SoilT, class Step, class Progress>
-SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step, Progress&& progress) {
+SettleReport settle(SoilT& soil, const SettleCriteria& c, Step&& step, Progress&& progress, SettleReport from = {}) {
   c.validate();
   if (!(soil.gravity_mps2.norm() > 0.0)) throw input_error("gravity_mps2 (norm)", soil.gravity_mps2.norm(), "> 0 to settle under gravity");
-  SettleReport r;
-  const double t0 = soil.time_s();
+  SettleReport r = from;
+  r.stopped = false;
+  if (r.steps == 0) r.start_time_s = soil.time_s();
   while (true) {
     for (std::size_t k = 0; k < c.check_every; ++k) step();
     r.steps += c.check_every;
-    r.time_s = soil.time_s() - t0;
+    r.time_s = soil.time_s() - r.start_time_s;
     std::tie(r.kinetic_energy_ratio, r.unbalanced_force_ratio) = rest_ratios(soil);
     r.converged = r.time_s >= c.min_time_s && r.kinetic_energy_ratio < c.kinetic_energy_ratio &&
                   r.unbalanced_force_ratio < c.unbalanced_force_ratio;
@@ -102,6 +108,15 @@ struct ExpansionSettings {
   }
 };
 
+/// \brief Where a radius expansion stands after a stage or a relaxation round: what a checkpoint
+/// taken there needs, with the soil's state, to go on.
+struct ExpansionProgress {
+  int stages_done = 0;          ///< growth stages completed
+  int rounds_done = 0;          ///< final relaxation rounds completed
+  double start_solid_m3 = 0.0;  ///< the spheres' volume before the first growth (each stage's target is reckoned from it)
+  bool stopped = false;         ///< a stop signal ended the expansion here
+};
+
 /// \brief Grow every radius by one factor per stage, at constant density, until the spheres fill
 /// 1 - target_porosity of the box [lo, hi] (which walls must enclose), relaxing without gravity
 /// after each stage; the step is estimated again for the grown spheres. Each growth stores elastic
@@ -111,12 +126,16 @@ struct ExpansionSettings {
 /// would not take it (a grain flying free). Expand without friction to reach a dense target (the
 /// jamming density of frictional spheres is about 0.55-0.6 solid) and switch it on afterwards.
 /// Gravity is restored at the end; settle() then brings the packing to rest under it. Returns the
-/// porosity reached in the box. After io::install_stop_handlers(), SIGINT or SIGTERM ends it after
-/// the stage or round it is in (the caller asks io::stop_signal()).
+/// porosity reached in the box.
 /// `step()` advances one step (the soil's own by default; a coupled simulator's to expand around a
-/// pipe held still).
-template <class SoilT, class Step>
-double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e, Step&& step) {
+/// pipe held still); `at_end(progress)` sees where it stands after each stage and each round (a
+/// checkpoint may be written there). After io::install_stop_handlers(), SIGINT or SIGTERM ends it
+/// after the stage or round it is in, its last progress `stopped`. To go on from a checkpoint taken
+/// at one of those ends, read the soil's state back and give that progress as `from`: the growth
+/// continues as if it had never stopped, bit for bit.
+template <class SoilT, class Step, class AtEnd>
+double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e, Step&& step, AtEnd&& at_end,
+                    ExpansionProgress from = {}) {
   e.validate();
   const Vec3 g = soil.gravity_mps2;
   soil.gravity_mps2.setZero();
@@ -125,9 +144,18 @@ double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const Expansion
     for (std::size_t i = 0; i < soil.particles.size(); ++i) v += std::pow(soil.particles.radius_m[static_cast<Eigen::Index>(i)], 3);
     return 4.0 / 3.0 * pi * v;
   };
-  const double start = solid(), target = (1.0 - e.target_porosity) * (hi - lo).prod();
+  ExpansionProgress at = from;
+  at.stopped = false;
+  if (at.stages_done == 0 && at.rounds_done == 0) at.start_solid_m3 = solid();
+  const double start = at.start_solid_m3, target = (1.0 - e.target_porosity) * (hi - lo).prod();
   if (!(target > start)) throw input_error("expansion.target_porosity", e.target_porosity, "below the cloud's porosity " + std::to_string(1.0 - start / (hi - lo).prod()));
-  for (int s = 1; s <= e.stages; ++s) {
+  auto end_of = [&] {  // a stage or a round is over
+    at.stopped = io::stop_signal() != 0;
+    at_end(std::as_const(at));
+    return at.stopped;
+  };
+  bool stopped = false;
+  for (int s = at.stages_done + 1; s <= e.stages && !stopped; ++s) {
     const double want = start + (target - start) * s / e.stages;
     soil.particles.scale_radii(std::cbrt(want / solid()));
     soil.particles.velocity_mps.setZero();
@@ -135,15 +163,22 @@ double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const Expansion
     soil.time_step.time_step_s = 0.0;
     soil.particles_changed();
     for (std::size_t k = 0; k < e.steps_per_stage; ++k) step();
-    if (io::stop_signal() != 0) break;
+    at.stages_done = s;
+    stopped = end_of();
   }
-  for (int round = 0; round < e.final_relaxations && io::stop_signal() == 0; ++round) {
+  for (int round = at.rounds_done; round < e.final_relaxations && !stopped; ++round) {
     soil.particles.velocity_mps.setZero();
     soil.particles.spin_radps.setZero();
     for (std::size_t k = 0; k < e.steps_per_stage; ++k) step();
+    at.rounds_done = round + 1;
+    stopped = end_of();
   }
   soil.gravity_mps2 = g;
   return porosity(soil.particles, lo, hi);
+}
+template <class SoilT, class Step>
+double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e, Step&& step) {
+  return expand_radii(soil, lo, hi, e, std::forward<Step>(step), [](const ExpansionProgress&) {});
 }
 template <class SoilT>
 double expand_radii(SoilT& soil, const Vec3& lo, const Vec3& hi, const ExpansionSettings& e) {
