@@ -49,6 +49,12 @@ add_test(NAME example_axial_pullout_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:axial_pullout>
                  ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/resume_test checkpoint.bin pullout.csv,radial_pressure.csv,axial_pullout.pvd,pipe.pvd
                  --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01 --d-min 0.04 --d-max 0.06 --checkpoint-every 0.15)
+# SIGINT in each phase of the packing's build (the growth, the shrinking, the settling with the pipe
+# held, the pipe let down): resumed from the pour's checkpoint, the packing of a run never stopped
+add_test(NAME example_axial_pullout_pour_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/pour_resume_test.sh $<TARGET_FILE:axial_pullout>
+                 ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/pour_resume_test "packing (|radius expansion:|pressure on the pipe|the pipe let down"
+                 --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01 --d-min 0.04 --d-max 0.06)
 
 add_executable(strike_slip strike_slip/main.cpp)
 target_link_libraries(strike_slip PRIVATE pipedem::pipedem pipedem_warnings)

@@ -18,6 +18,9 @@
 // 128 + the signal); --resume continues from it with the same options and --packing (the
 // checkpoint holds the observer's series, peaks and frame list too: the outputs are those of a run
 // never stopped, in this --out or another).
+// A stop signal while the packing is built (the growth, the shrinking, either settling) writes
+// <out>/pour_checkpoint.bin (also every S seconds of its simulated time with --checkpoint-every);
+// --resume with it goes on with the build where it stopped, then the pull.
 //
 // --check-error pulls again on the same packing at half the step with the pipe stepped every DEM
 // step and prints the key numbers' relative differences (this run's error estimate for its
@@ -113,6 +116,20 @@ void add_pipe(S& sim, const Options& o, double friction_deg, bool sinks = false)
   sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, ends, surface, {}, o.beam_every, sinks});
 }
 
+/// Where the pour around the pipe held still stands, for its checkpoints.
+struct HeldPour {
+  enum Phase : int { growing, shrinking, settling };
+  int phase = growing;
+  dem::ExpansionProgress growth;
+  int shrinks = 0;
+  double stored_pa = 0.0;  ///< the pressure on the pipe that the growth left [Pa]
+  dem::SettleReport settle;
+};
+/// The same while the pipe is let down with the soil (its own simulator).
+struct LetDown {
+  dem::SettleReport first, sinking;  ///< the settling with the pipe held, and this one
+};
+
 /// The packing around the pipe held still, saved to out/packing.txt. "expansion" (paper 004): a
 /// sparse cloud with the pipe's volume kept empty, radii grown without friction to the porosity in
 /// the closed box, shrunk until the stress the growth stored is gone, the lid lifted away, friction
@@ -138,17 +155,36 @@ dem::Packing build_packing(const Options& o) {
   sim.set_ground({}, lo, cloud_hi, 0b011100);  // y faces and floor; periodic along x
   add_pipe(sim, o, phi_micro);
   sim.prepare();
+  // checkpoints of the pour (examples::PourCheckpoints): the growth, the shrinking and the first
+  // settling in `sim`, the pipe's letting down in `sinking` (a checkpoint of its own kind)
+  const std::string path = examples::pour_checkpoint_path(o.out), sinking_kind = std::string(examples::pour_checkpoint_kind) + " (the pipe let down)";
+  const bool resume_sinking = o.checkpoints.resumes_pour() && pipedem::io::checkpoint_kind(o.checkpoints.resume) == sinking_kind;
+  examples::PourCheckpoints<decltype(sim), HeldPour> held(sim, o.checkpoints, path);
+  HeldPour at = held.from();
   const double pipe_volume = pi / 4 * pipe_d * pipe_d * o.length_m;
-  if (expansion) {
+  if (expansion && !resume_sinking) {
     // the porosity is of the soil's volume, the box less the pipe's
     const double box = (hi - lo).prod(), target_box = 1.0 - (1.0 - o.porosity) * (box - pipe_volume) / box;
-    sim.soil.law.friction_angle_deg = 0.0;
-    sim.soil.law.prepare();
-    const double n_grown = dem::expand_radii(sim.soil, lo, hi, {.target_porosity = target_box, .stages = 100, .steps_per_stage = 60, .final_relaxations = 30},
-                                       [&] { sim.step(); });
-    examples::stop_if_signalled("while the packing was built (radius expansion)");
-    std::printf("  radius expansion: box porosity %.3f (target %.3f), coordination %.2f, %.0f s\n", n_grown, target_box,
-                dem::coordination_number(sim.soil), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (at.phase < HeldPour::settling) {
+      sim.soil.law.friction_angle_deg = 0.0;
+      sim.soil.law.prepare();
+    }
+    if (at.phase == HeldPour::growing) {
+      bool stopped = false;
+      const double n_grown = dem::expand_radii(
+          sim.soil, lo, hi, {.target_porosity = target_box, .stages = 100, .steps_per_stage = 60, .final_relaxations = 30}, [&] { sim.step(); },
+          [&](const dem::ExpansionProgress& p) {
+            at.growth = p;
+            stopped = p.stopped;
+            held.observe(at);
+          },
+          at.growth);
+      held.save_if_stopped(at, stopped, "while the packing was built (radius expansion)");
+      std::printf("  radius expansion: box porosity %.3f (target %.3f), coordination %.2f, %.0f s\n", n_grown, target_box,
+                  dem::coordination_number(sim.soil), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::fflush(stdout);
+      at.phase = HeldPour::shrinking;
+    }
     // the growth jams the frictionless grains before the porosity is reached, storing hundreds of
     // kPa (measured on the pipe: 320 kPa at 0.42); lifting the lid on that throws the top layers
     // out of the box. So the radii are shrunk in small steps, the lid still on, until the mean
@@ -159,32 +195,47 @@ dem::Packing build_packing(const Options& o) {
         if (c.touching) f += c.normal_force_n;
       return f / (pi * pipe_d * o.length_m);
     };
-    const double geostatic = grain_density * (1.0 - o.porosity) * 9.81 * (hi.z() - o.bedding_m);
-    int shrinks = 0;
-    const double stored = pipe_pressure();
-    while (pipe_pressure() > 0.5 * geostatic && shrinks < 100) {
-      sim.soil.particles.scale_radii(0.999);
-      sim.soil.time_step.time_step_s = 0.0;  // estimated again for the lighter grains
-      sim.soil.particles_changed();
-      for (int round = 0; round < 3; ++round) {
-        sim.soil.particles.velocity_mps.setZero();
-        sim.soil.particles.spin_radps.setZero();
-        for (int k = 0; k < 50; ++k) sim.step();
+    if (at.phase == HeldPour::shrinking) {
+      const double geostatic = grain_density * (1.0 - o.porosity) * 9.81 * (hi.z() - o.bedding_m);
+      if (at.shrinks == 0) at.stored_pa = pipe_pressure();
+      while (pipe_pressure() > 0.5 * geostatic && at.shrinks < 100) {
+        sim.soil.particles.scale_radii(0.999);
+        sim.soil.time_step.time_step_s = 0.0;  // estimated again for the lighter grains
+        sim.soil.particles_changed();
+        for (int round = 0; round < 3; ++round) {
+          sim.soil.particles.velocity_mps.setZero();
+          sim.soil.particles.spin_radps.setZero();
+          for (int k = 0; k < 50; ++k) sim.step();
+        }
+        ++at.shrinks;
+        held.observe(at);
+        held.save_if_stopped(at, pipedem::io::stop_signal() != 0, "while the packing was built (shrinking the radii)");
       }
-      examples::stop_if_signalled("while the packing was built (shrinking the radii)");
-      ++shrinks;
+      std::printf("  pressure on the pipe %.0f kPa after the growth, %.1f kPa after %d shrinks of 0.1 %% (box porosity %.3f)\n", 1e-3 * at.stored_pa,
+                  1e-3 * pipe_pressure(), at.shrinks, dem::porosity(sim.soil.particles, lo, hi));
+      std::fflush(stdout);
+      sim.soil.walls[0].point_m.z() += 100.0;
+      at.phase = HeldPour::settling;
     }
-    std::printf("  pressure on the pipe %.0f kPa after the growth, %.1f kPa after %d shrinks of 0.1 %% (box porosity %.3f)\n", 1e-3 * stored,
-                1e-3 * pipe_pressure(), shrinks, dem::porosity(sim.soil.particles, lo, hi));
-    sim.soil.walls[0].point_m.z() += 100.0;
     sim.soil.law.friction_angle_deg = phi_micro;
     sim.soil.law.prepare();
   }
   auto progress = examples::settle_progress(0.05);
   // the unbalanced force is over the weight: deep in a packing the contact forces are tens of weights
-  const auto r = dem::settle(sim.soil, {.max_time_s = expansion ? 1.0 : 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
-                             [&] { sim.step(); }, progress);
-  examples::stop_if_signalled("while the packing was built");
+  dem::SettleReport r = at.settle;
+  if (!resume_sinking) {
+    at.phase = HeldPour::settling;
+    r = dem::settle(sim.soil, {.max_time_s = expansion ? 1.0 : 2.5, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
+                    [&] { sim.step(); },
+                    [&](const dem::SettleReport& now) {
+                      progress(now);
+                      at.settle = now;
+                      held.observe(at);
+                    },
+                    at.settle);
+    at.settle = r;
+    held.save_if_stopped(at, r.stopped, "while the packing was built");
+  }
   auto& p0 = sim.soil.particles;
   if (!expansion) p0.erase_if([&](index_t i) { return p0.position_m(2, i) > hi.z(); });
   // Paper 004: "the pipe and the surrounding particles were allowed to freely move under gravity".
@@ -192,6 +243,7 @@ dem::Packing build_packing(const Options& o) {
   // from 202.5 to 315 deg, the whole lower half, at rest and at the peak); so it is let down with
   // it, then held where it came to rest, and the scene is moved up by what it sank: the pipe's axis
   // is again at z = bedding, the floor at z = what it sank.
+  // (resumed in this phase, `free` is set up on the cloud and the checkpoint read over it)
   Soil free = make_soil(o, 0.0);
   free.integrator.coefficient = 0.7;
   free.particles = p0;
@@ -201,9 +253,22 @@ dem::Packing build_packing(const Options& o) {
   sinking.set_ground({}, lo, hi, 0b011100);
   add_pipe(sinking, o, phi_micro, !o.held_pipe);
   sinking.prepare();
+  std::printf("\n  the pipe let down with the soil\n");
+  std::fflush(stdout);
+  examples::PourCheckpoints<decltype(sinking), LetDown> letting(sinking, o.checkpoints, path, sinking_kind);
+  LetDown down = letting.from();
+  if (!letting.resumed()) down.first = r;
+  r = down.first;
   const auto s = dem::settle(sinking.soil, {.max_time_s = 1.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.2, .min_time_s = 0.2},
-                             [&] { sinking.step(); }, progress);
-  examples::stop_if_signalled("while the pipe settled into the packing");
+                             [&] { sinking.step(); },
+                             [&](const dem::SettleReport& now) {
+                               progress(now);
+                               down.sinking = now;
+                               letting.observe(down);
+                             },
+                             down.sinking);
+  down.sinking = s;
+  letting.save_if_stopped(down, s.stopped, "while the pipe settled into the packing");
   const Eigen::VectorXd& u = sinking.pipe().displacements();
   double sank = 0;
   for (Eigen::Index k = 0; k < u.size() / 6; ++k) sank -= u[6 * k + 2] / static_cast<double>(u.size() / 6);
@@ -225,6 +290,7 @@ dem::Packing build_packing(const Options& o) {
   p.velocity_mps.setZero();
   p.spin_radps.setZero();
   dem::save_packing(o.out + "/packing.txt", p, lo_moved, hi_moved);
+  letting.done();
   return {p, lo_moved, hi_moved};
 }
 
@@ -409,6 +475,7 @@ int main(int argc, char** argv) {
                 "K_T/K_N %.1f, phi %.0f deg, beta_r %.2f, eta_r %.1f, damping %.1f; pipe friction %.0f deg\n",
                 o.length_m, o.width_m, o.bedding_m, o.cover_m, pipe_d, pipe_t, 1e3 * pull_speed, 1e3 * o.pull_m, 1e3 * o.d_min_m,
                 1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, eta_r, damping, o.interface_friction_deg);
+    o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto result = run_scene(o, packing, t0);

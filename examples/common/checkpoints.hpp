@@ -6,7 +6,11 @@
 // same options and packing (the state comes from the file). The checkpoint also holds what the
 // program's observer keeps (its series so far, its peaks, its frames' list: track()), so a resumed
 // run writes the outputs an uninterrupted one writes, whichever --out it is given.
+// The examples that pour their ground on the soil alone (strike_slip, reverse_fault, geohazards) also
+// checkpoint the pour, to <out>/pour_checkpoint.bin (PourCheckpoints): `--resume` with that file
+// goes on with the pour where it stopped and then runs the scene as a fresh run would.
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -20,9 +24,22 @@
 
 namespace examples {
 
+/// The first line of a pour's checkpoint (PourCheckpoints); a pour in more than one body (a
+/// simulator, then another) adds the phase's name to it.
+inline constexpr const char* pour_checkpoint_kind = "pipedem-pour-checkpoint 1";
+
 struct CheckpointOptions {
   double every_s = 0.0;  ///< simulated time between checkpoints [s]; 0: none but the one a stop signal writes
   std::string resume;    ///< a checkpoint to continue from; empty: start afresh
+  bool pour = false;     ///< `resume` is a pour's checkpoint (PourCheckpoints), not a coupled run's (told once: the pour removes it)
+
+  /// Whether `resume` is a pour's checkpoint.
+  bool resumes_pour() const { return pour; }
+  /// A pour's checkpoint continues a pour: refused with a packing given, as no pour then runs.
+  void check_packing(const std::string& packing) const {
+    if (resumes_pour() && !packing.empty())
+      throw pipedem::input_error("--resume", resume, "a coupled run's checkpoint when --packing is given (this one is of the pour, which --packing skips)");
+  }
 
   /// Reads --checkpoint-every or --resume if `args` is at one; false for any other option.
   bool read(Arguments& args) {
@@ -31,6 +48,7 @@ struct CheckpointOptions {
       pipedem::check::non_negative("--checkpoint-every", every_s);
     } else if (args.is("--resume")) {
       resume = args.value();
+      pour = pipedem::io::checkpoint_kind(resume).rfind(pour_checkpoint_kind, 0) == 0;
     } else {
       return false;
     }
@@ -45,8 +63,9 @@ template <class Sim>
 class Checkpoints {
  public:
   /// `path`: where the checkpoints go (<out>/checkpoint.bin, or one per case of a program that runs several).
-  Checkpoints(Sim& sim, const CheckpointOptions& o, std::string path) : every_s_(o.every_s), path_(std::move(path)), resume_(o.resume) {
-    if (!o.resume.empty()) {
+  Checkpoints(Sim& sim, const CheckpointOptions& o, std::string path)
+      : every_s_(o.every_s), path_(std::move(path)), resume_(o.resumes_pour() ? std::string() : o.resume) {  // a pour's is the pour's to read
+    if (!resume_.empty()) {
       sim.load_checkpoint(o.resume, [&](pipedem::io::StateReader& r) { r(observer_); });
       std::printf("resumed from %s at step %zu, t = %.6g s\n", o.resume.c_str(), sim.soil.step_count(), sim.time_s());
     }
@@ -104,14 +123,16 @@ class Checkpoints {
   std::function<void(pipedem::io::StateWriter&)> write_;
 };
 
-/// \brief A stop signal (SIGINT, SIGTERM) that arrived where there is no checkpoint to write: while
-/// the packing is poured or grown (dem::settle and dem::expand_radii return early), or in the
-/// triaxial test. Thrown by stop_if_signalled(), caught in main by stopped_exit(). Nothing is left
-/// half-written: the packing file is written only once the packing is built (and then through a
-/// temporary name), so the next run builds the packing afresh.
+/// \brief A stop signal (SIGINT, SIGTERM) before the coupled run: while the packing is built
+/// (thrown by PourCheckpoints::save_if_stopped, after it wrote the pour's checkpoint), or in the
+/// triaxial test (thrown by stop_if_signalled(), no checkpoint). Caught in main by stopped_exit().
+/// Nothing is left half-written: the packing file is written only once the packing is built (and
+/// then through a temporary name).
 struct Stopped : std::runtime_error {
-  Stopped(int signal, const char* phase) : std::runtime_error(phase), signal_number(signal) {}
+  Stopped(int signal, const char* phase, std::string checkpoint_path = {})
+      : std::runtime_error(phase), signal_number(signal), checkpoint(std::move(checkpoint_path)) {}
   int signal_number;
+  std::string checkpoint;  ///< the checkpoint written (a pour's: PourCheckpoints), or empty
 };
 /// Throws Stopped if a stop signal has arrived (call after each phase that looks at the flag).
 inline void stop_if_signalled(const char* phase) {
@@ -119,11 +140,76 @@ inline void stop_if_signalled(const char* phase) {
 }
 /// What main does with a Stopped: say where it stopped, and return 128 + the signal's number.
 inline int stopped_exit(const Stopped& s) {
-  std::printf("\nstopped by signal %d %s: no checkpoint (this phase cannot be resumed; the next run starts it afresh)\n",
-              s.signal_number, s.what());
+  if (s.checkpoint.empty())
+    std::printf("\nstopped by signal %d %s: no checkpoint (this phase cannot be resumed; the next run starts it afresh)\n",
+                s.signal_number, s.what());
+  else
+    std::printf("\nstopped by signal %d %s; wrote %s (continue with --resume %s)\n", s.signal_number, s.what(), s.checkpoint.c_str(),
+                s.checkpoint.c_str());
   std::fflush(stdout);
   return 128 + s.signal_number;
 }
+
+/// Where a program writing into `out` keeps its pour's checkpoint.
+inline std::string pour_checkpoint_path(const std::string& out) { return out + "/pour_checkpoint.bin"; }
+/// \brief A pour's checkpoints: `body` (a soil on its own, or a simulator holding the pipe still)
+/// and `State` (where the pour stands: a settle's report, say) written to `path` every
+/// --checkpoint-every seconds of simulated time (call observe() where the state is whole: at a
+/// settle's checks, after a growth stage) and when a stop signal ends the pour (save_if_stopped).
+/// With --resume at such a file of this `kind`, the body's state and `State` are read back into the
+/// body the program has built afresh (its cloud included), and the pour goes on from from() as if it
+/// had never stopped. done() removes the file once the packing it leads to is built.
+template <class Body, class State = pipedem::dem::SettleReport>
+class PourCheckpoints {
+ public:
+  PourCheckpoints(Body& body, const CheckpointOptions& o, std::string path, std::string kind = pour_checkpoint_kind)
+      : body_(body), every_s_(o.every_s), path_(std::move(path)), kind_(std::move(kind)) {
+    if (o.resumes_pour() && pipedem::io::checkpoint_kind(o.resume) == kind_) {
+      if constexpr (is_simulator)
+        body.load_checkpoint(o.resume, [&](pipedem::io::StateReader& r) { r(from_); }, kind_);
+      else
+        pipedem::dem::load_checkpoint(body, o.resume, [&](pipedem::io::StateReader& r) { r(from_); }, kind_);
+      resumed_ = true;
+      std::printf("resumed the pour from %s at t = %.6g s\n", o.resume.c_str(), body.time_s());
+    }
+    next_s_ = body.time_s() + every_s_;
+  }
+  /// Whether this body's state came from the checkpoint given to --resume.
+  bool resumed() const { return resumed_; }
+  /// Where the pour stands (as a fresh State for a fresh pour).
+  const State& from() const { return from_; }
+  /// Where the pour's state is whole: a checkpoint once the interval has passed.
+  void observe(const State& s) {
+    if (every_s_ > 0 && body_.time_s() >= next_s_) {
+      save(s);
+      next_s_ += every_s_;
+    }
+  }
+  /// If a stop signal ended the pour's present phase (`stopped`), writes the checkpoint and throws
+  /// Stopped (main's stopped_exit says how to go on).
+  void save_if_stopped(const State& s, bool stopped, const char* phase) const {
+    if (!stopped) return;
+    save(s);
+    throw Stopped(pipedem::io::stop_signal(), phase, path_);
+  }
+  /// The packing is built (and saved): its file takes the place of the checkpoints.
+  void done() const { std::filesystem::remove(path_); }
+
+ private:
+  static constexpr bool is_simulator = requires(Body& b) { b.soil; };
+  void save(const State& s) const {
+    auto write = [&](pipedem::io::StateWriter& w) { w(s); };
+    if constexpr (is_simulator)
+      body_.save_checkpoint(path_, write, kind_);
+    else
+      pipedem::dem::save_checkpoint(body_, path_, write, kind_);
+  }
+  Body& body_;
+  double every_s_, next_s_ = 0.0;
+  std::string path_, kind_;
+  State from_{};
+  bool resumed_ = false;
+};
 
 /// Whether a run observed every `every` steps from its start has already observed a state at or
 /// after time `t_s`: a switch its observer throws once (friction on, bonds made; the laws are the

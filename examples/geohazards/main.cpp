@@ -26,6 +26,8 @@
 // 128 + the signal); --resume continues from it with the same options and --packing (the
 // checkpoint holds the observer's series, peaks and frame list too: the outputs are those of a run
 // never stopped, in this --out or another).
+// A stop signal during the pour writes <out>/pour_checkpoint.bin (also every S seconds of the pour's
+// simulated time with --checkpoint-every); --resume with it goes on with the pour, then the run.
 //
 // Landslide: the side walls of the central 500 mm carry its grains 100 mm across the pipe (+y),
 // as paper 003's numerical models move the zone's soil; the ground is cut down to the landslide
@@ -361,6 +363,7 @@ int main(int argc, char** argv) {
                 o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_modulus_pa / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
                 pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, movement);
     std::printf("%.2f s of settling before the ground moves (bonds at %.3g s), %.2f s after it stops\n", o.settle_s, o.bond_at_s, o.hold_s);
+    o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     const auto r = run_hazard(o, packing, t0);

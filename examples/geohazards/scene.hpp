@@ -122,11 +122,13 @@ inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               hi.x() - lo.x(), hi.y() - lo.y(), cloud_hi.z());
+  examples::PourCheckpoints checkpoints(soil, o.checkpoints, examples::pour_checkpoint_path(o.out));
+  auto report = examples::settle_progress(0.05);
   const auto r = dem::settle(soil,
                              {.max_time_s = 2.0, .kinetic_energy_ratio = settings.kinetic_energy_ratio,
                               .unbalanced_force_ratio = settings.unbalanced_force_ratio, .min_time_s = 0.3},
-                             [&] { soil.step(); }, examples::settle_progress(0.05));
-  examples::stop_if_signalled("while the packing was built");
+                             [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
+  checkpoints.save_if_stopped(r, r.stopped, "while the packing was built");
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   return soil;
 }
@@ -157,6 +159,7 @@ inline dem::Packing build_packing(const Options& o) {
   std::printf("  ground: %zu grains, porosity %.3f below the pipe, grain density %.0f kg/m^3 for a bulk density of %.0f, %.0f s\n", p.size(), n,
               grain_density, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
+  std::filesystem::remove(examples::pour_checkpoint_path(o.out));  // the packing file takes the pour's checkpoints' place
   return {p, lo, hi};
 }
 

@@ -13,6 +13,8 @@
 // 128 + the signal); --resume continues one dip (--dip 61 or 45) from it with the same options and
 // --packing (the checkpoint holds the observer's series, peaks and frame list too: the outputs are
 // those of a run never stopped, in this --out or another).
+// A stop signal during the pour writes <out>/pour_checkpoint.bin (also every S seconds of the pour's
+// simulated time with --checkpoint-every); --resume with it goes on with the pour, then the run.
 //
 // --check-error runs the same packing again at half the step with the pipe every step and prints
 // the peak strains' differences (an estimate of the step's and the subcycling's error).
@@ -110,10 +112,11 @@ dem::Packing build_packing(const Options& o) {
   const auto c = dem::random_cloud(soil.particles, sizes, cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               o.length_m, o.width_m, cloud_hi.z());
+  examples::PourCheckpoints checkpoints(soil, o.checkpoints, examples::pour_checkpoint_path(o.out));
   auto report = examples::settle_progress(0.02);
   const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
-                             [&] { soil.step(); }, report);
-  examples::stop_if_signalled("while the packing was built");
+                             [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
+  checkpoints.save_if_stopped(r, r.stopped, "while the packing was built");
   std::printf("\n  deposited in %.3f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   const double coordination = dem::coordination_number(soil);
   // the ground: grains below the target height; then the pipe's volume emptied
@@ -126,6 +129,7 @@ dem::Packing build_packing(const Options& o) {
   std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f (deposited bed), %.0f s\n", soil.particles.size(), n,
               coordination, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", soil.particles, lo, hi);
+  checkpoints.done();
   return {soil.particles, lo, hi};
 }
 
@@ -247,9 +251,10 @@ int main(int argc, char** argv) {
     for (double d : o.dips)
       if (!(d > 0.0 && d <= 90.0)) throw input_error("--dip", d, "(0, 90] deg");
     if (o.offsets_m.empty()) throw input_error("--offsets", "empty", "a list of offsets in m");
-    if (!o.checkpoints.resume.empty() && o.dips.size() != 1)
+    o.checkpoints.check_packing(o.packing);
+    if (!o.checkpoints.resume.empty() && !o.checkpoints.resumes_pour() && o.dips.size() != 1)
       throw input_error("--resume", o.checkpoints.resume, "one dip (--dip 61 or --dip 45): a checkpoint is of one dip's run");
-    if (!o.checkpoints.resume.empty() && o.check_error)
+    if (!o.checkpoints.resume.empty() && !o.checkpoints.resumes_pour() && o.check_error)
       throw input_error("--check-error", "with --resume", "a run from the start (the finer run compares every offset)");
     std::sort(o.offsets_m.begin(), o.offsets_m.end());
     check::in_range("--step-fraction", o.step_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");

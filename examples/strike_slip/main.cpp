@@ -26,6 +26,8 @@
 // --resume continues from such a checkpoint, with the same scene options and packing (the state
 // comes from the file, with the observer's series, peaks and frame list: the outputs are those of a
 // run never stopped, in this --out or another).
+// A stop signal during the pour writes <out>/pour_checkpoint.bin (also every S seconds of the pour's
+// simulated time with --checkpoint-every); --resume with it goes on with the pour, then the run.
 //
 // --dt-fraction is the step as a fraction of the estimated stable limit; --beam-every the DEM steps
 // per pipe step (0, the default: chosen from the contact stiffness). bench/coupled_accuracy.sh
@@ -150,10 +152,11 @@ dem::Packing build_packing(const Options& o) {
   const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::monodisperse(o.grain_d_m), cloud);
   std::printf("packing: %zu grains of %.0f mm in a cloud of %.2f x %.2f x %.2f m (periodic along y)\n", c.placed, 1e3 * o.grain_d_m,
               o.length_m, o.width_m, cloud_hi.z());
+  examples::PourCheckpoints checkpoints(soil, o.checkpoints, examples::pour_checkpoint_path(o.out));
   auto report = examples::settle_progress(0.05);
   const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.05, .min_time_s = 0.3},
-                             [&] { soil.step(); }, report);
-  examples::stop_if_signalled("while the packing was built");
+                             [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
+  checkpoints.save_if_stopped(r, r.stopped, "while the packing was built");
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   const double coordination = dem::coordination_number(soil);
   auto& p = soil.particles;
@@ -165,6 +168,7 @@ dem::Packing build_packing(const Options& o) {
   std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f, %.0f s\n", p.size(), n, coordination,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
+  checkpoints.done();
   return {p, lo, hi};
 }
 
@@ -425,6 +429,7 @@ int main(int argc, char** argv) {
                 law.normal_damping_nspm, law.tangential_damping_nspm, o.scale_springs ? "scaled from 1 cm grains" : "as printed",
                 paper_rolling(o).rolling_stiffness_nm_per_rad, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
                 elements, o.small_displacement ? "small-displacement" : "corotational", pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
+    o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
     auto run = [&](const Options& opt, std::chrono::steady_clock::time_point start) {
