@@ -6,9 +6,10 @@
 // same options and packing (the state comes from the file). The checkpoint also holds what the
 // program's observer keeps (its series so far, its peaks, its frames' list: track()), so a resumed
 // run writes the outputs an uninterrupted one writes, whichever --out it is given.
-// The examples that pour their ground on the soil alone (strike_slip, reverse_fault, geohazards) also
-// checkpoint the pour, to <out>/pour_checkpoint.bin (PourCheckpoints): `--resume` with that file
-// goes on with the pour where it stopped and then runs the scene as a fresh run would.
+// The examples that build their packing (strike_slip, reverse_fault, geohazards on the soil alone,
+// axial_pullout around the pipe held still) also checkpoint that build, to <out>/pour_checkpoint.bin
+// (PourCheckpoints): `--resume` with that file goes on with it where it stopped and then runs the
+// scene as a fresh run would.
 #include <cstdio>
 #include <filesystem>
 #include <functional>
