@@ -26,16 +26,17 @@ const double mass = density * 4.0 / 3.0 * pi * r * r * r;
 struct Impact {
   double e0, kinetic, dashpot, friction, balance;
 };
-/// Two spheres meeting off-centre and sliding, at `fraction` of the estimated stable step.
-Impact oblique_impact(double fraction) {
+/// Two spheres meeting off-centre and sliding, at `fraction` of the estimated stable step; `mu` and
+/// `ct` the slider's coefficient and the tangential dashpot (mu 10: the contact sticks throughout).
+Impact oblique_impact(double fraction, double mu = 0.3, double ct = 0.2) {
   Tracked<> s;
   s.warn = [](const std::string&) {};
   s.gravity_mps2.setZero();
   s.time_step.recommended_fraction = fraction;
   const double m_eff = 0.5 * mass;
   s.law = {.normal_stiffness_npm = kn, .tangential_stiffness_npm = 2.0 / 7.0 * kn,
-           .normal_damping_nspm = Law::damping_for_restitution(0.5, kn, m_eff), .tangential_damping_nspm = 0.2,
-           .friction_coefficient = 0.3};
+           .normal_damping_nspm = Law::damping_for_restitution(0.5, kn, m_eff), .tangential_damping_nspm = ct,
+           .friction_coefficient = mu};
   s.particles.add(Vec3(-1.05 * r, 0.4 * r, 0), r, density, Vec3(0.5, 0.3, 0));
   s.particles.add(Vec3(1.05 * r, -0.4 * r, 0), r, density, Vec3(-0.5, -0.3, 0.1));
   s.particles.spin_radps.col(0) = Vec3(0, 0, 20);
@@ -63,9 +64,23 @@ TEST_CASE("an oblique sliding impact: dashpot and slider work close the kinetic 
   CHECK(a.friction > 0.01 * a.e0);  // the slider did slip
   // the kinetic energy comes from the velocities, the dissipation from the forces' work
   CHECK(std::abs(a.balance) < 0.01 * lost);
-  // it converges, at the first order: Yade's slider work (F_trial - F) . F / kt takes the force at the
-  // end of the step, while the normal force and with it the cap change through the impact
-  CHECK(std::abs(b.balance) < 0.6 * std::abs(a.balance));
+  // it converges at the second order (first order gives 0.5): the contact sticks for two steps, then
+  // slides, and the slider's account books the sticking spring's last half kick (SliderMemory;
+  // without it, 0.47 and 0.82 % of the loss at 0.2)
+  CHECK(std::abs(b.balance) < 0.35 * std::abs(a.balance));
+}
+
+TEST_CASE("a contact that sticks through an impact and ends stuck: its spring's energy is accounted at the second order in dt") {
+  // mu 10: the tangential spring never slides, and the contact ends (the normal force at zero) with
+  // the spring stretched; the spring's energy is then given up, with the work its force did since
+  // its last evaluation (without that, 7.0 % and 3.4 % of the loss at 0.2 and 0.1 of the limit)
+  const auto a = oblique_impact(0.2, 10.0, 0.0), b = oblique_impact(0.1, 10.0, 0.0);
+  const double lost = a.e0 - a.kinetic;
+  MESSAGE("balance error " << a.balance / lost << " of the loss at 0.2 of the limit, " << b.balance / (b.e0 - b.kinetic) << " at 0.1; "
+                           << "given up by the spring at the end " << a.friction / a.e0 << " of the initial");
+  CHECK(a.friction > 0.01 * a.e0);  // the spring held energy when the contact ended
+  CHECK(std::abs(a.balance) < 0.01 * lost);
+  CHECK(std::abs(b.balance) < 0.35 * std::abs(a.balance));
 }
 
 TEST_CASE("a sphere launched without spin on a floor rolls at 5/7 of its speed; the slider dissipates 1/7 m v0^2") {
@@ -90,6 +105,43 @@ TEST_CASE("a sphere launched without spin on a floor rolls at 5/7 of its speed; 
   CHECK(s.particles.velocity_mps(0, 0) == doctest::Approx(5.0 / 7.0 * v0).epsilon(0.01));
   CHECK(e.friction_j == doctest::Approx(2.0 / 7.0 * ke0).epsilon(0.01));
   CHECK(std::abs(e.balance_error_j()) < 1e-3 * ke0);
+}
+
+/// A sphere rolling without slip on a floor, slowed by Iwashita-Oda rolling resistance at its cap
+/// (the rolling slider) until it stops and the rolling spring holds it: the balance error at the
+/// end, over the kinetic energy it had, at `fraction` of the stable step.
+double rolling_stop_balance(double fraction) {
+  Tracked<integrate::VelocityVerlet, contact::IwashitaOdaRolling> s;
+  s.warn = [](const std::string&) {};
+  const double g = 9.81, v0 = 0.2;
+  s.gravity_mps2 = Vec3(0, 0, -g);
+  s.time_step.recommended_fraction = fraction;
+  s.law = {.normal_stiffness_npm = kn, .tangential_stiffness_npm = 2.0 / 7.0 * kn,
+           .normal_damping_nspm = Law::damping_for_restitution(0.3, kn, mass), .friction_coefficient = 0.5};
+  s.rolling.rolling_stiffness_nm_per_rad = 1e-2;
+  s.rolling.rolling_damping_nms_per_rad = 1e-6;
+  s.rolling.coefficient = 0.1;
+  s.walls = {walls::Wall::plane(Vec3::Zero(), Vec3::UnitZ())};
+  s.particles.add(Vec3(0, 0, r - mass * g / kn), r, density, Vec3(v0, 0, 0));  // resting overlap: no bounce
+  s.particles.spin_radps.col(0) = Vec3(0, v0 / r, 0);
+  s.prepare();
+  // the cap 0.1 r m g stops it in 1.4 m r v0 / (0.1 r m g) = 0.29 s
+  // (then it rocks on the rolling spring, at 4 % of v0)
+  while (s.time_s() < 0.5) s.step();
+  const auto e = s.energy();
+  const double ke0 = 0.5 * mass * v0 * v0 + 0.5 * 0.4 * mass * r * r * (v0 / r) * (v0 / r);
+  CHECK(e.rolling_j > 0.95 * ke0);  // the rolling slider took it
+  CHECK(e.kinetic_j < 0.01 * ke0);
+  return e.balance_error_j() / ke0;
+}
+
+TEST_CASE("a sphere stopped by rolling resistance: the rolling slider's account converges at the second order in dt") {
+  // the change from the rolling slider to the rolling spring holding it (contact::SliderMemory; without
+  // it -1.1e-4 and -5.6e-5 of the kinetic energy at 0.2 and 0.1 of the limit: first order)
+  const double a = rolling_stop_balance(0.2), b = rolling_stop_balance(0.1);
+  MESSAGE("balance error " << a << " of the kinetic energy at 0.2 of the limit, " << b << " at 0.1");
+  CHECK(std::abs(a) < 1e-3);
+  CHECK(std::abs(b) < 0.35 * std::abs(a));
 }
 
 TEST_CASE("a constant force's work on a free sphere: the external work equals F . displacement") {

@@ -26,8 +26,46 @@ struct ForceResult {
   Vec3 dashpot_n;      ///< the dashpot part of force_on_i_n: total minus the springs' kn delta n - kt s, or minus kn delta n and the slider's [N]
   Vec3 slider_n;       ///< sliding: the tangential force, which the slider carries; else 0 [N]
   double stored_j;     ///< energy in the normal and tangential springs after this evaluation [J]
-  double released_j;   ///< sliding: the tangential spring energy given up since the last evaluation; else 0 [J]
+  double released_j;   ///< the slider's share of the tangential spring's energy change since the last evaluation (slider_released_j) [J]
 };
+
+/// \brief What an energy-tracking contact keeps of its shear spring's last evaluation, so that the
+/// slider's account closes where the contact changes between sticking and sliding, or ends. A
+/// spring's work is summed per step, from one evaluation to the next: the opening half kick of the
+/// first and the closing one of the second. Where both stick, the spring's energy change is that
+/// work (up to the spring's integration error, second order); where either slides, the slider
+/// takes what the spring's energy change and the forces' work leave over. So a change from sticking
+/// to sliding (or the contact's end) books the sticking spring force's opening half kick too, and
+/// a change from sliding to sticking the new spring force's closing one, each estimated as the force
+/// times the contact's tangential velocity times dt / 2 (the power of a contact force on both bodies
+/// is F . v_contact). Without these, each change left an error of that size, so that the balance
+/// converged at the first order in dt (docs/dem.md, "Energy balance").
+struct SliderMemory {
+  bool sliding = false;         ///< the last evaluation slid (or the contact is new)
+  double opening_work_j = 0.0;  ///< sticking: -k s . v dt / 2, its spring force's work in the opening half kick [J]
+};
+
+/// \brief The slider's share of a shear spring's evaluation (spring k, elongation `entry` before it
+/// and `after` it, the increment's velocity v): what `released_j` books, and the memory updated.
+PIPEDEM_INLINE double slider_released_j(double k, double entry_sq, const Vec3& after, const Vec3& v, double dt_s, bool sliding,
+                                        SliderMemory& memory) {
+  double released = 0.0;
+  if (sliding) {
+    released = 0.5 * k * (entry_sq - after.squaredNorm());
+    if (!memory.sliding) released -= memory.opening_work_j;  // the sticking force's opening half kick
+  } else if (memory.sliding) {
+    released = 0.5 * k * (entry_sq - after.squaredNorm()) + 0.5 * k * after.dot(v) * dt_s;  // and this force's closing one
+  }
+  memory.sliding = sliding;
+  memory.opening_work_j = sliding ? 0.0 : -0.5 * k * after.dot(v) * dt_s;
+  return released;
+}
+
+/// What a contact that ends gives up to the slider: its spring's energy and, if it stuck, the
+/// work its force did in the opening half kick since (SliderMemory).
+PIPEDEM_INLINE double released_at_end_j(double stored_j, const SliderMemory& memory) {
+  return stored_j - (memory.sliding ? 0.0 : memory.opening_work_j);
+}
 
 /// \brief Energy in a normal spring F = kn delta whose tangent is kn_tangent: for a power law
 /// F = K delta^p the integral is F delta / (p + 1), and p = kn_tangent / kn (1/2 kn delta^2 linear,
@@ -55,7 +93,8 @@ PIPEDEM_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
 /// updated in place. `min_normal_n` is 0 for "no tension" (the contact ends when the force
 /// reaches zero) or -inf (ends at zero overlap; a tensile damping force is allowed).
 /// With TrackEnergy the result also splits the force into springs, dashpots and (while sliding) the
-/// slider, and reports the springs' energy (no cohesion: a bond's energy is not tracked). While it
+/// slider, and reports the springs' energy (no cohesion: a bond's energy is not tracked), with
+/// `memory` the contact's SliderMemory (updated). While it
 /// slides the slider dissipates the energy the spring gives up plus the work the force it carries
 /// takes from the bodies, summed with the bodies' kick velocities (dem/energy_budget.hpp): the work
 /// of the force as applied. Yade's (F_trial - F) . F / kt (Smilauer et al. 2015) takes the slip at
@@ -63,7 +102,8 @@ PIPEDEM_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
 /// energy unaccounted against 5.7e-5 this way (tests/dem/energy.cpp).
 template <bool TrackEnergy = false>
 PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c,
-                                    Vec3& spring_m, double dt_s, BondLimits bond) {
+                                    Vec3& spring_m, double dt_s, BondLimits bond,
+                                    [[maybe_unused]] SliderMemory* memory = nullptr) {
   ForceResult r;
   const Vec3& n = c.normal;
   const double vn = c.velocity_mps.dot(n);
@@ -98,11 +138,13 @@ PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_no
       // share together: taking the dashpot's -ct vt as a dashpot's would book a heavily damped
       // slide as negative friction and more than all of its loss as the dashpot's)
       r.slider_n = ft;
-      r.released_j = 0.5 * k.kt * (entry_sq - spring_m.squaredNorm());
     }
   } else if constexpr (TrackEnergy) {
     r.slider_n.setZero();
-    r.released_j = 0.0;
+  }
+  if constexpr (TrackEnergy) {
+    SliderMemory fresh;
+    r.released_j = slider_released_j(k.kt, entry_sq, spring_m, vt, dt_s, r.sliding, memory ? *memory : fresh);
   }
   r.tangential_n = ft;
   r.force_on_i_n = fn * n + ft;

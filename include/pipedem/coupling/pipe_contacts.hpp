@@ -41,6 +41,7 @@ struct ContactEnergyParts {
        rolling_slider_nm = Vec3::Zero();
   beam::Vec12 dashpot_load = beam::Vec12::Zero(), slider_load = beam::Vec12::Zero(), rolling_load = beam::Vec12::Zero();
   double tangential_j = 0.0, rolling_j = 0.0, released_j = 0.0, rolling_released_j = 0.0;
+  contact::SliderMemory tangential, rolling;  ///< the sliders' account across sticking and sliding (frictional_force.hpp)
 };
 struct no_energy_parts {};
 }  // namespace detail
@@ -323,6 +324,8 @@ class PipeContacts {
           if constexpr (tracks_energy) {  // the spring goes on here: the old contact gives up nothing
             c.energy.tangential_j = std::exchange(list_[m].energy.tangential_j, 0.0);
             c.energy.rolling_j = std::exchange(list_[m].energy.rolling_j, 0.0);
+            c.energy.tangential = std::exchange(list_[m].energy.tangential, contact::SliderMemory{});
+            c.energy.rolling = std::exchange(list_[m].energy.rolling, contact::SliderMemory{});
           }
           break;
         }
@@ -336,7 +339,8 @@ class PipeContacts {
       c.touching = c.counts_now;
       if (!c.counts_now) {
         if constexpr (tracks_energy) {  // an ending contact drops its shear springs' energy, to the sliders
-          const double tangential = c.energy.tangential_j, rolling_j = c.energy.rolling_j;
+          const double tangential = contact::released_at_end_j(c.energy.tangential_j, c.energy.tangential),
+                       rolling_j = contact::released_at_end_j(c.energy.rolling_j, c.energy.rolling);
           c.energy = detail::ContactEnergyParts{};
           c.energy.released_j = tangential;
           c.energy.rolling_released_j = rolling_j;
@@ -365,12 +369,14 @@ class PipeContacts {
       const Vec3 v = p.velocity_mps.col(i) - li * wi.cross(n) - (v_axis + lp * w_axis.cross(n));
       const contact::ContactPoint cp{n, overlap, v, wi - w_axis, ri, rp, 1.0 / p.mass_kg[i], 0.0};
       const contact::Coefficients kc = law.coefficients(cp);
-      const contact::ForceResult r = contact::frictional_force<tracks_energy>(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{});
+      contact::ForceResult r;
+      if constexpr (tracks_energy) r = contact::frictional_force<true>(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{}, &c.energy.tangential);
+      else r = contact::frictional_force<false>(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{});
       Vec3 ti = -li * n.cross(r.tangential_n), mp = -lp * n.cross(r.tangential_n) - bow.cross(r.force_on_i_n);
       c.stored_j = contact::normal_spring_energy_j(kc, overlap) + 0.5 * kc.kt * c.history.spring_m.squaredNorm();
       [[maybe_unused]] contact::RollingParts rolled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
       if constexpr (has_rolling) {
-        if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, cp, kc, r.normal_n, c.history.rolling, dt);
+        if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, cp, kc, r.normal_n, c.history.rolling, dt, &c.energy.rolling);
         else rolled.moment_nm = rolling.moment(cp, kc, r.normal_n, c.history.rolling, dt);
         const Vec3& m = rolled.moment_nm;
         ti += m;

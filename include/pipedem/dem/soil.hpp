@@ -50,9 +50,11 @@ struct history_of<none, Slot> {
   using type = no_history<Slot>;
 };
 
-/// What an energy-tracking contact remembers: its shear springs' energy, released if it separates.
+/// What an energy-tracking contact remembers: its shear springs' energy, released if it separates,
+/// and what their sliders' account keeps of the last evaluation (contact::SliderMemory).
 struct ShearEnergy {
   double tangential_j = 0.0, rolling_j = 0.0;
+  contact::SliderMemory tangential, rolling;
 };
 
 /// What the energy account keeps of one kind of contact (particle pairs, or particle-wall pairs)
@@ -741,12 +743,13 @@ class Soil {
       bond = cohesion.limits(c, h.bond);
     }
     Response out;
-    out.force = contact::frictional_force<tracks_energy>(k, min_fn, c, h.spring_m, dt, bond);
+    if constexpr (tracks_energy) out.force = contact::frictional_force<true>(k, min_fn, c, h.spring_m, dt, bond, &h.energy.tangential);
+    else out.force = contact::frictional_force<false>(k, min_fn, c, h.spring_m, dt, bond);
     out.rolling_moment_nm.setZero();
     if constexpr (has_cohesion)
       if (out.force.bond_broken) h.bond = {false, true};
     if constexpr (tracks_energy && has_rolling) {
-      const contact::RollingParts rp = contact::rolling_parts(rolling, c, k, out.force.normal_n, h.rolling, dt);
+      const contact::RollingParts rp = contact::rolling_parts(rolling, c, k, out.force.normal_n, h.rolling, dt, &h.energy.rolling);
       out.rolling_moment_nm = rp.moment_nm;
       out.rolling_dashpot_nm = rp.dashpot_nm;
       out.rolling_slider_nm = rp.slider_nm;
@@ -759,7 +762,10 @@ class Soil {
       out.rolling_slider_nm.setZero();
       out.rolling_stored_j = out.rolling_released_j = 0.0;
     }
-    if constexpr (tracks_energy) h.energy = {0.5 * k.kt * h.spring_m.squaredNorm(), out.rolling_stored_j};
+    if constexpr (tracks_energy) {
+      h.energy.tangential_j = 0.5 * k.kt * h.spring_m.squaredNorm();
+      h.energy.rolling_j = out.rolling_stored_j;
+    }
     return out;
   }
 
@@ -928,7 +934,8 @@ class Soil {
   }
 
   /// An energy-tracking contact that ends: nothing acts, nothing is stored; its shear springs'
-  /// energy is given up (the model drops them), to the sliders' account.
+  /// energy is given up (the model drops them), to the sliders' account, with the work a sticking
+  /// spring's force did since its last evaluation (contact::released_at_end_j).
   template <class ContactEnergy>
   PIPEDEM_INLINE static void energy_dropped(ContactEnergy& e, Eigen::Index q, Eigen::Index torque_i, Eigen::Index torque_j,
                                             const History& h) {
@@ -940,8 +947,8 @@ class Soil {
       if constexpr (has_rolling) e.rolling_slider_nm.col(t).setZero();
     }
     e.stored_j[q] = 0.0;
-    e.released_j[q] = h.energy.tangential_j;
-    e.rolling_released_j[q] = h.energy.rolling_j;
+    e.released_j[q] = contact::released_at_end_j(h.energy.tangential_j, h.energy.tangential);
+    e.rolling_released_j[q] = contact::released_at_end_j(h.energy.rolling_j, h.energy.rolling);
   }
 
   /// One particle-wall pair (Scatter: as pair_kernel).
