@@ -193,6 +193,12 @@ class PourCheckpoints {
     save(s);
     throw Stopped(pipedem::io::stop_signal(), phase, path_);
   }
+  /// The same, for a state that says itself whether a signal stopped it (a settle's report).
+  void save_if_stopped(const State& s, const char* phase) const
+    requires requires { bool(s.stopped); }
+  {
+    save_if_stopped(s, s.stopped, phase);
+  }
   /// The packing is built (and saved): its file takes the place of the checkpoints.
   void done() const { std::filesystem::remove(path_); }
 

@@ -105,10 +105,11 @@ inline PourSettings pour_settings(const std::string& hazard) {
 /// Random cloud, deposition under gravity into the box [lo, hi] (walls on five sides, open at
 /// the top; hi.z the ground's height): local damping 0.7, no bonds yet, the grains 25x softer so
 /// that the step is 5x longer (the overlaps at rest reach about 2 % of a radius at the floor); the
-/// rest as pour_settings(o.hazard). Returns the soil at rest, grains above the height not yet removed.
-inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
+/// rest as pour_settings(o.hazard). `soil` (as make_soil made it) is left at rest, grains above the
+/// height not yet removed; the pour's checkpoints are returned, for the caller to remove (done())
+/// once what it builds from the pour is saved.
+inline examples::PourCheckpoints<Soil> pour(Soil& soil, const Options& o, const Vec3& lo, const Vec3& hi) {
   const PourSettings settings = pour_settings(o.hazard);
-  Soil soil = make_soil(o);
   soil.integrator.coefficient = 0.7;
   soil.law.young_modulus_pa /= 25.0;
   soil.wall_law->young_modulus_pa /= 25.0;
@@ -128,9 +129,9 @@ inline Soil pour(const Options& o, const Vec3& lo, const Vec3& hi) {
                              {.max_time_s = 2.0, .kinetic_energy_ratio = settings.kinetic_energy_ratio,
                               .unbalanced_force_ratio = settings.unbalanced_force_ratio, .min_time_s = 0.3},
                              [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
-  checkpoints.save_if_stopped(r, r.stopped, "while the packing was built");
+  checkpoints.save_if_stopped(r, "while the packing was built");
   std::printf("\n  deposited in %.2f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
-  return soil;
+  return checkpoints;
 }
 
 /// The grains' density chosen so that the bulk density is the silty sand's (REFERENCES.md: 1631 /
@@ -150,7 +151,8 @@ inline dem::Packing build_packing(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const double height = ground_height(o);
   const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, height);
-  Soil soil = pour(o, lo, hi);
+  Soil soil = make_soil(o);
+  const auto checkpoints = pour(soil, o, lo, hi);
   auto& p = soil.particles;
   p.erase_if([&](index_t i) { return p.position_m(2, i) > height; });
   dem::remove_inside(p, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_d});
@@ -159,7 +161,7 @@ inline dem::Packing build_packing(const Options& o) {
   std::printf("  ground: %zu grains, porosity %.3f below the pipe, grain density %.0f kg/m^3 for a bulk density of %.0f, %.0f s\n", p.size(), n,
               grain_density, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
-  std::filesystem::remove(examples::pour_checkpoint_path(o.out));  // the packing file takes the pour's checkpoints' place
+  checkpoints.done();
   return {p, lo, hi};
 }
 

@@ -170,7 +170,8 @@ inline int triaxial(const Options& o) {
               b, b, 2 * b, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_modulus_pa / 1e6, phi_micro, o.bond_strength_pa,
               joined(o.confining_pa, ", ").c_str(), o.strain_rate_ps, 100 * o.axial_strain);
   const Vec3 lo(0, -0.5 * b, 0), hi(b, 0.5 * b, 2 * b);
-  Soil poured = pour(o, lo, hi);
+  Soil poured = make_soil(o);
+  pour(poured, o, lo, hi).done();  // no more use for the pour's checkpoint: a test stopped later starts again from the cloud
   auto& p = poured.particles;
   p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
   double top = 0;

@@ -116,7 +116,7 @@ dem::Packing build_packing(const Options& o) {
   auto report = examples::settle_progress(0.02);
   const auto r = dem::settle(soil, {.max_time_s = 2.0, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
                              [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
-  checkpoints.save_if_stopped(r, r.stopped, "while the packing was built");
+  checkpoints.save_if_stopped(r, "while the packing was built");
   std::printf("\n  deposited in %.3f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
   const double coordination = dem::coordination_number(soil);
   // the ground: grains below the target height; then the pipe's volume emptied
