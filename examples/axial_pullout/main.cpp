@@ -8,7 +8,7 @@
 //
 //   axial_pullout [--length 0.3] [--width 2.5] [--bedding 0.7] [--cover 1.15] [--pull 0.06]
 //                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--wall-friction 35]
-//                 [--porosity 0.41]
+//                 [--porosity 0.41] [--rolling-moment 1]
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--seed 4] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
 //                 [--threads N] [--check] [--check-error] [--held-pipe] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
@@ -66,6 +66,7 @@ struct Options {
   double length_m = 0.3, width_m = 2.5, bedding_m = 0.7, cover_m = 1.15, pull_m = 0.06;
   double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41, wall_friction_deg = phi_micro;
   double dt_fraction = 0.2;  ///< the step as a fraction of the estimated stable limit
+  double rolling_moment = eta_r;  ///< eta_r, the rolling moment's cap over |F_N| (r_A + r_B) / 2 (paper 004 table 3: 1)
   int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
   unsigned packing_seed = 4; ///< the random cloud's seed (an ensemble of packings: bench/pullout_accuracy.sh)
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
@@ -82,7 +83,7 @@ Soil make_soil(const Options& o, double wall_friction_deg) {
   Law wall = soil.law;
   wall.friction_angle_deg = wall_friction_deg;
   soil.wall_law = wall;
-  soil.rolling = {.stiffness_coefficient = beta_r, .moment_coefficient = eta_r};
+  soil.rolling = {.stiffness_coefficient = beta_r, .moment_coefficient = o.rolling_moment};
   soil.integrator.coefficient = damping;
   soil.periodic = {0.0, o.length_m};
   soil.warn = [](const std::string& s) { std::printf("note: %s\n", s.c_str()); };
@@ -442,6 +443,7 @@ int main(int argc, char** argv) {
       else if (key == "--interface-friction") o.interface_friction_deg = args.number();
       else if (key == "--porosity") o.porosity = args.number();
       else if (key == "--wall-friction") o.wall_friction_deg = args.number();
+      else if (key == "--rolling-moment") o.rolling_moment = args.number();
       else if (key == "--preparation") o.preparation = args.value();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--seed") o.packing_seed = args.seed();
@@ -457,7 +459,7 @@ int main(int argc, char** argv) {
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
-                                         "--porosity, --wall-friction, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
+                                         "--porosity, --wall-friction, --rolling-moment, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
                                          "--check, --check-error, --held-pipe, --full, --checkpoint-every, --resume");
     }
     check::positive("--pull", o.pull_m);
@@ -466,6 +468,7 @@ int main(int argc, char** argv) {
     if (o.preparation != "expansion" && o.preparation != "deposition") throw input_error("--preparation", o.preparation, "expansion or deposition");
     check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");
     check::in_range("--wall-friction", o.wall_friction_deg, 0.0, 60.0, "[0, 60] deg");
+    check::in_range("--rolling-moment", o.rolling_moment, 0.0, 10.0, "[0, 10]");
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     if (!(o.bedding_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--bedding", o.bedding_m, "> D/2 + 2 d_max (the springline above the floor)");
     if (!(o.cover_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--cover", o.cover_m, "> D/2 + 2 d_max");
@@ -474,7 +477,7 @@ int main(int argc, char** argv) {
                 " of cover, pipe D %.3f m t %.4f m pulled at %.0f mm/s to %.0f mm; grains %.0f-%.0f mm, %.0f kg/m^3, E %.0f MPa, "
                 "K_T/K_N %.1f, phi %.0f deg, beta_r %.2f, eta_r %.1f, damping %.1f; pipe friction %.0f deg\n",
                 o.length_m, o.width_m, o.bedding_m, o.cover_m, pipe_d, pipe_t, 1e3 * pull_speed, 1e3 * o.pull_m, 1e3 * o.d_min_m,
-                1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, eta_r, damping, o.interface_friction_deg);
+                1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, o.rolling_moment, damping, o.interface_friction_deg);
     o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
