@@ -66,7 +66,7 @@ TEST_CASE("an oblique sliding impact: dashpot and slider work close the kinetic 
   CHECK(std::abs(a.balance) < 0.01 * lost);
   // it converges at the second order (first order gives 0.5): the contact sticks for two steps, then
   // slides, and the slider's account books the sticking spring's last half kick (SliderMemory;
-  // without it, 0.47 and 0.82 % of the loss at 0.2)
+  // without it, 0.82 % and 0.37 % of the loss at 0.2 and 0.1 of the limit: 0.45)
   CHECK(std::abs(b.balance) < 0.35 * std::abs(a.balance));
 }
 

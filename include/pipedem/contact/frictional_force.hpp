@@ -45,8 +45,9 @@ struct SliderMemory {
   double opening_work_j = 0.0;  ///< sticking: -k s . v dt / 2, its spring force's work in the opening half kick [J]
 };
 
-/// \brief The slider's share of a shear spring's evaluation (spring k, elongation `entry` before it
-/// and `after` it, the increment's velocity v): what `released_j` books, and the memory updated.
+/// \brief The slider's share of a shear spring's evaluation (stiffness k, the elongation's squared
+/// length `entry_sq` before it and the elongation `after` it, the increment's velocity v; `sliding`:
+/// this evaluation slid): what `released_j` books. The memory is updated.
 PIPEDEM_INLINE double slider_released_j(double k, double entry_sq, const Vec3& after, const Vec3& v, double dt_s, bool sliding,
                                         SliderMemory& memory) {
   double released = 0.0;
