@@ -94,6 +94,9 @@ Vec3 box_lo(const Options& o) { return {0.0, -0.5 * o.width_m, 0.0}; }
 Vec3 box_hi(const Options& o) { return {o.length_m, 0.5 * o.width_m, o.bedding_m + o.cover_m}; }
 
 const auto pipe_section = beam::AnnularSection::from_diameters(pipe_d, pipe_d - 2 * pipe_t);
+/// How far the pipe reaches beyond each periodic face [m]: no grain meets its ends while the pull is
+/// at most this (the paper's whole 200 mm).
+constexpr double pipe_overhang_m = 0.2;
 const beam::LinearElastic steel{2.0e11, 0.3, 7850.0};
 
 /// The pipe runs 0.2 m past both periodic faces, held at its ends; its surface law is the grains'
@@ -102,7 +105,8 @@ const beam::LinearElastic steel{2.0e11, 0.3, 7850.0};
 /// settles with its bedding under its own weight and the soil's.
 template <class S>
 void add_pipe(S& sim, const Options& o, double friction_deg, bool sinks = false) {
-  auto model = beam::Model::straight(Vec3(-0.2, 0, o.bedding_m), Vec3(o.length_m + 0.2, 0, o.bedding_m), 4, pipe_section, steel);
+  auto model = beam::Model::straight(Vec3(-pipe_overhang_m, 0, o.bedding_m), Vec3(o.length_m + pipe_overhang_m, 0, o.bedding_m), 4,
+                                     pipe_section, steel);
   PipeEnds ends{PipeEnd::fixed, PipeEnd::fixed};
   if (sinks) {
     ends = {PipeEnd::free, PipeEnd::free};
@@ -462,7 +466,8 @@ int main(int argc, char** argv) {
                                          "--porosity, --wall-friction, --rolling-moment, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
                                          "--check, --check-error, --held-pipe, --full, --checkpoint-every, --resume");
     }
-    check::positive("--pull", o.pull_m);
+    // the pipe moves +x by the pull: its trailing end must stay outside the slice
+    if (!(o.pull_m > 0.0 && o.pull_m <= pipe_overhang_m)) throw input_error("--pull", o.pull_m, "(0, 0.2] m (the pipe reaches 0.2 m beyond each periodic face)");
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::in_range("--porosity", o.porosity, 0.3, 0.6, "[0.3, 0.6]");
     if (o.preparation != "expansion" && o.preparation != "deposition") throw input_error("--preparation", o.preparation, "expansion or deposition");
