@@ -90,21 +90,11 @@ PIPEDEM_INLINE void rotate_onto_plane(Vec3& h, const Vec3& n) {
   }
 }
 
-/// \brief Forces of one contact. `spring_m` is the tangential spring elongation (history),
-/// updated in place. `min_normal_n` is 0 for "no tension" (the contact ends when the force
-/// reaches zero) or -inf (ends at zero overlap; a tensile damping force is allowed).
-/// With TrackEnergy the result also splits the force into springs, dashpots and (while sliding) the
-/// slider, and reports the springs' energy (no cohesion: a bond's energy is not tracked), with
-/// `memory` the contact's SliderMemory (updated). While it
-/// slides the slider dissipates the energy the spring gives up plus the work the force it carries
-/// takes from the bodies, summed with the bodies' kick velocities (dem/energy_budget.hpp): the work
-/// of the force as applied. Yade's (F_trial - F) . F / kt (Smilauer et al. 2015) takes the slip at
-/// the half-step velocity instead: on a sphere sliding into rolling it leaves 2.1e-4 of the
-/// energy unaccounted against 5.7e-5 this way (tests/dem/energy.cpp).
-template <bool TrackEnergy = false>
-PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c,
-                                    Vec3& spring_m, double dt_s, BondLimits bond,
-                                    [[maybe_unused]] SliderMemory* memory = nullptr) {
+namespace detail {
+/// The body of both frictional_force overloads below (memory: null without TrackEnergy).
+template <bool TrackEnergy>
+PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c, Vec3& spring_m, double dt_s,
+                                            BondLimits bond, [[maybe_unused]] SliderMemory* memory) {
   ForceResult r;
   const Vec3& n = c.normal;
   const double vn = c.velocity_mps.dot(n);
@@ -144,8 +134,7 @@ PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_no
     r.slider_n.setZero();
   }
   if constexpr (TrackEnergy) {
-    SliderMemory fresh;
-    r.released_j = slider_released_j(k.kt, entry_sq, spring_m, vt, dt_s, r.sliding, memory ? *memory : fresh);
+    r.released_j = slider_released_j(k.kt, entry_sq, spring_m, vt, dt_s, r.sliding, *memory);
   }
   r.tangential_n = ft;
   r.force_on_i_n = fn * n + ft;
@@ -157,6 +146,34 @@ PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_no
     r.stored_j = normal_spring_energy_j(k, c.overlap_m) + 0.5 * k.kt * spring_m.squaredNorm();
   }
   return r;
+}
+}  // namespace detail
+
+/// \brief Forces of one contact. `spring_m` is the tangential spring elongation (history),
+/// updated in place. `min_normal_n` is 0 for "no tension" (the contact ends when the force
+/// reaches zero) or -inf (ends at zero overlap; a tensile damping force is allowed).
+/// With TrackEnergy the result also splits the force into springs, dashpots and (while sliding) the
+/// slider, and reports the springs' energy (no cohesion: a bond's energy is not tracked), with
+/// `memory` the contact's SliderMemory (updated; required: without it the account of a change
+/// between sticking and sliding would be first order in dt, silently). While it
+/// slides the slider dissipates the energy the spring gives up plus the work the force it carries
+/// takes from the bodies, summed with the bodies' kick velocities (dem/energy_budget.hpp): the work
+/// of the force as applied. Yade's (F_trial - F) . F / kt (Smilauer et al. 2015) takes the slip at
+/// the half-step velocity instead: on a sphere sliding into rolling it leaves 2.1e-4 of the
+/// energy unaccounted against 5.7e-5 this way (tests/dem/energy.cpp).
+template <bool TrackEnergy>
+  requires TrackEnergy
+PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c, Vec3& spring_m, double dt_s,
+                                            BondLimits bond, SliderMemory& memory) {
+  return detail::frictional_force<true>(k, min_normal_n, c, spring_m, dt_s, bond, &memory);
+}
+
+/// The same without the energy account (an energy-tracking soil passes its SliderMemory).
+template <bool TrackEnergy = false>
+  requires(!TrackEnergy)
+PIPEDEM_INLINE ForceResult frictional_force(const Coefficients& k, double min_normal_n, const ContactPoint& c, Vec3& spring_m, double dt_s,
+                                            BondLimits bond) {
+  return detail::frictional_force<false>(k, min_normal_n, c, spring_m, dt_s, bond, nullptr);
 }
 
 }  // namespace pipedem::contact

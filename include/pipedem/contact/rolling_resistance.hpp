@@ -46,7 +46,7 @@ struct RollingParts {
 /// sticking and sliding; the moment's power is M . w for the relative rolling spin w).
 template <class Rolling, class History>
 PIPEDEM_INLINE RollingParts rolling_parts(const Rolling& rolling, const ContactPoint& c, const Coefficients& k, double normal_n,
-                                          History& h, double dt_s, SliderMemory* memory = nullptr) {
+                                          History& h, double dt_s, SliderMemory& memory) {
   static_assert(requires { h.angle_rad; }, "an energy account needs a rolling history with the spring's angle_rad");
   // the trial angle, as the rolling kernel forms it: the slider acted if the spring ended elsewhere
   const Vec3 w = c.spin_radps - c.spin_radps.dot(c.normal) * c.normal;
@@ -62,8 +62,7 @@ PIPEDEM_INLINE RollingParts rolling_parts(const Rolling& rolling, const ContactP
   // at the cap the slider carries the whole moment, as the tangential slider its force
   out.slider_nm = slid ? out.moment_nm : Vec3::Zero();
   out.dashpot_nm = slid ? Vec3::Zero() : Vec3(out.moment_nm + kr * h.angle_rad);
-  SliderMemory fresh;
-  out.released_j = slider_released_j(kr, entry_sq, h.angle_rad, w, dt_s, slid, memory ? *memory : fresh);
+  out.released_j = slider_released_j(kr, entry_sq, h.angle_rad, w, dt_s, slid, memory);
   return out;
 }
 

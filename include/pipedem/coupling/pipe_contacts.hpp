@@ -370,13 +370,13 @@ class PipeContacts {
       const contact::ContactPoint cp{n, overlap, v, wi - w_axis, ri, rp, 1.0 / p.mass_kg[i], 0.0};
       const contact::Coefficients kc = law.coefficients(cp);
       contact::ForceResult r;
-      if constexpr (tracks_energy) r = contact::frictional_force<true>(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{}, &c.energy.tangential);
+      if constexpr (tracks_energy) r = contact::frictional_force<true>(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{}, c.energy.tangential);
       else r = contact::frictional_force<false>(kc, min_fn, cp, c.history.spring_m, dt, contact::BondLimits{});
       Vec3 ti = -li * n.cross(r.tangential_n), mp = -lp * n.cross(r.tangential_n) - bow.cross(r.force_on_i_n);
       c.stored_j = contact::normal_spring_energy_j(kc, overlap) + 0.5 * kc.kt * c.history.spring_m.squaredNorm();
       [[maybe_unused]] contact::RollingParts rolled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
       if constexpr (has_rolling) {
-        if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, cp, kc, r.normal_n, c.history.rolling, dt, &c.energy.rolling);
+        if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, cp, kc, r.normal_n, c.history.rolling, dt, c.energy.rolling);
         else rolled.moment_nm = rolling.moment(cp, kc, r.normal_n, c.history.rolling, dt);
         const Vec3& m = rolled.moment_nm;
         ti += m;

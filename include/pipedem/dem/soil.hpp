@@ -743,13 +743,13 @@ class Soil {
       bond = cohesion.limits(c, h.bond);
     }
     Response out;
-    if constexpr (tracks_energy) out.force = contact::frictional_force<true>(k, min_fn, c, h.spring_m, dt, bond, &h.energy.tangential);
+    if constexpr (tracks_energy) out.force = contact::frictional_force<true>(k, min_fn, c, h.spring_m, dt, bond, h.energy.tangential);
     else out.force = contact::frictional_force<false>(k, min_fn, c, h.spring_m, dt, bond);
     out.rolling_moment_nm.setZero();
     if constexpr (has_cohesion)
       if (out.force.bond_broken) h.bond = {false, true};
     if constexpr (tracks_energy && has_rolling) {
-      const contact::RollingParts rp = contact::rolling_parts(rolling, c, k, out.force.normal_n, h.rolling, dt, &h.energy.rolling);
+      const contact::RollingParts rp = contact::rolling_parts(rolling, c, k, out.force.normal_n, h.rolling, dt, h.energy.rolling);
       out.rolling_moment_nm = rp.moment_nm;
       out.rolling_dashpot_nm = rp.dashpot_nm;
       out.rolling_slider_nm = rp.slider_nm;
