@@ -43,6 +43,9 @@ set_target_properties(axial_pullout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 # the direction at a tiny size: the dense soil's peak F'_A at least 10 % above the ASCE (1984) value
 add_test(NAME example_axial_pullout COMMAND axial_pullout --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01
          --d-min 0.04 --d-max 0.06 --check --out ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/test_out)
+# the same with paper 004's zone 1, a ring of finer grains about the pipe
+add_test(NAME example_axial_pullout_fine_zone COMMAND axial_pullout --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01
+         --d-min 0.04 --d-max 0.06 --fine-zone 0.05 --check --out ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/fine_zone_out)
 # resumed from a checkpoint taken part way through the pull: the curve, its peak and the radial
 # pressures at rest and at the peak (the observer's, carried in the checkpoint) come out as if never stopped
 add_test(NAME example_axial_pullout_resume

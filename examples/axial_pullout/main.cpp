@@ -8,7 +8,7 @@
 //
 //   axial_pullout [--length 0.3] [--width 2.5] [--bedding 0.7] [--cover 1.15] [--pull 0.06]
 //                 [--d-min 0.03] [--d-max 0.05] [--interface-friction 30] [--wall-friction 35]
-//                 [--porosity 0.41] [--rolling-moment 1]
+//                 [--porosity 0.41] [--rolling-moment 1] [--fine-zone 0] [--fine-scale 0.643]
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--seed 4] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
 //                 [--threads N] [--check] [--check-error] [--held-pipe] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
@@ -67,6 +67,10 @@ struct Options {
   double d_min_m = 0.03, d_max_m = 0.05, interface_friction_deg = 30.0, porosity = 0.41, wall_friction_deg = phi_micro;
   double dt_fraction = 0.2;  ///< the step as a fraction of the estimated stable limit
   double rolling_moment = eta_r;  ///< eta_r, the rolling moment's cap over |F_N| (r_A + r_B) / 2 (paper 004 table 3: 1)
+  /// Paper 004's zone 1: a ring of finer grains about the pipe, `fine_zone_m` thick from its surface
+  /// [m] (0: none; the paper gives no thickness), their diameters `fine_scale` times the rest's (the
+  /// paper's scale factors 90 next to the pipe and 140 elsewhere: 90 / 140)
+  double fine_zone_m = 0.0, fine_scale = 90.0 / 140.0;
   int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
   unsigned packing_seed = 4; ///< the random cloud's seed (an ensemble of packings: bench/pullout_accuracy.sh)
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
@@ -151,9 +155,31 @@ dem::Packing build_packing(const Options& o) {
   const Vec3 cloud_hi(hi.x(), hi.y(), expansion ? hi.z() : lo.z() + (hi.z() - lo.z()) * settled_fraction / cloud_fraction);
   const dem::CylinderKeepOut pipe{Vec3(0, 0, o.bedding_m), Vec3(1, 0, o.bedding_m), 0.5 * pipe_d};
   dem::CloudSettings cloud{.lo_m = lo, .hi_m = cloud_hi, .solid_fraction = cloud_fraction, .density_kgm3 = grain_density, .seed = o.packing_seed};
-  const auto c = dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m), cloud, pipe);
-  std::printf("packing (%s): %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m around the pipe\n", o.preparation.c_str(),
-              c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.length_m, o.width_m, cloud_hi.z());
+  // paper 004's zone 1 first (a cloud of the finer grains in the ring about the pipe, as dense as
+  // the rest's), then the rest around it; the radius expansion grows both by one factor
+  const double zone_r = 0.5 * pipe_d + o.fine_zone_m;
+  std::size_t fine_placed = 0;
+  if (o.fine_zone_m > 0.0) {
+    const auto fine_sizes = dem::SizeDistribution::uniform_diameter(o.fine_scale * o.d_min_m, o.fine_scale * o.d_max_m);
+    dem::CloudSettings ring = cloud;
+    ring.lo_m = Vec3(lo.x(), -zone_r, o.bedding_m - zone_r);
+    ring.hi_m = Vec3(hi.x(), zone_r, o.bedding_m + zone_r);
+    const double ring_volume = pi * (zone_r * zone_r - 0.25 * pipe_d * pipe_d) * o.length_m;
+    ring.count = static_cast<std::size_t>(std::llround(cloud_fraction * ring_volume / (pi / 6.0 * fine_sizes.mean_cube_m3())));
+    const dem::CylinderKeepOut zone{pipe.a_m, pipe.b_m, zone_r};
+    const auto outside_ring = [&](const Vec3& x, double r) { return pipe(x, r) || !zone(x, -r); };
+    fine_placed = dem::random_cloud(soil.particles, fine_sizes, ring, outside_ring).placed;
+  }
+  const auto sizes = dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m);
+  if (o.fine_zone_m > 0.0)  // as dense as the ring: the count of the box less the zone's cylinder
+    cloud.count = static_cast<std::size_t>(
+        std::llround(cloud_fraction * ((cloud_hi - lo).prod() - pi * zone_r * zone_r * o.length_m) / (pi / 6.0 * sizes.mean_cube_m3())));
+  const auto c = dem::random_cloud(soil.particles, sizes, cloud, dem::CylinderKeepOut{pipe.a_m, pipe.b_m, zone_r});
+  std::printf("packing (%s): %zu grains of %.0f-%.0f mm", o.preparation.c_str(), c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m);
+  if (fine_placed > 0)
+    std::printf(" and %zu of %.0f-%.0f mm within %.3f m of the pipe", fine_placed, 1e3 * o.fine_scale * o.d_min_m, 1e3 * o.fine_scale * o.d_max_m,
+                o.fine_zone_m);
+  std::printf(" in a cloud of %.2f x %.2f x %.2f m around the pipe\n", o.length_m, o.width_m, cloud_hi.z());
   std::fflush(stdout);
   if (expansion) soil.walls = walls::box(lo, hi, 1u << walls::z_high);  // the lid closes the box while the radii grow
   Simulator<Soil, Pipe, ground::Still> sim(soil);
@@ -448,6 +474,8 @@ int main(int argc, char** argv) {
       else if (key == "--porosity") o.porosity = args.number();
       else if (key == "--wall-friction") o.wall_friction_deg = args.number();
       else if (key == "--rolling-moment") o.rolling_moment = args.number();
+      else if (key == "--fine-zone") o.fine_zone_m = args.number();
+      else if (key == "--fine-scale") o.fine_scale = args.number();
       else if (key == "--preparation") o.preparation = args.value();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--seed") o.packing_seed = args.seed();
@@ -463,7 +491,7 @@ int main(int argc, char** argv) {
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
-                                         "--porosity, --wall-friction, --rolling-moment, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
+                                         "--porosity, --wall-friction, --rolling-moment, --fine-zone, --fine-scale, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
                                          "--check, --check-error, --held-pipe, --full, --checkpoint-every, --resume");
     }
     // the pipe moves +x by the pull: its trailing end must stay outside the slice
@@ -477,12 +505,23 @@ int main(int argc, char** argv) {
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     if (!(o.bedding_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--bedding", o.bedding_m, "> D/2 + 2 d_max (the springline above the floor)");
     if (!(o.cover_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--cover", o.cover_m, "> D/2 + 2 d_max");
+    check::in_range("--fine-scale", o.fine_scale, 0.2, 1.0, "[0.2, 1] (the ring's grain diameters over the rest's)");
+    {
+      // the ring stays a diameter of the coarse grains clear of the floor, the cover's surface and the side walls
+      const double room = std::min({o.bedding_m, o.cover_m, 0.5 * o.width_m}) - 0.5 * pipe_d - o.d_max_m;
+      if (!(o.fine_zone_m >= 0.0 && o.fine_zone_m <= room))
+        throw input_error("--fine-zone", o.fine_zone_m, "[0, min(bedding, cover, width / 2) - D/2 - d_max] m (0: none)");
+      if (o.fine_zone_m > 0.0 && o.preparation != "expansion")
+        throw input_error("--fine-zone", o.fine_zone_m, "0 with --preparation deposition (a poured ring does not stay a ring)");
+    }
     std::filesystem::create_directories(o.out);
     std::printf("axial_pullout (paper 004): slice %.2f m (periodic along the pipe) x %.2f m, springline %.2f m above the floor under %.2f m"
                 " of cover, pipe D %.3f m t %.4f m pulled at %.0f mm/s to %.0f mm; grains %.0f-%.0f mm, %.0f kg/m^3, E %.0f MPa, "
                 "K_T/K_N %.1f, phi %.0f deg, beta_r %.2f, eta_r %.1f, damping %.1f; pipe friction %.0f deg\n",
                 o.length_m, o.width_m, o.bedding_m, o.cover_m, pipe_d, pipe_t, 1e3 * pull_speed, 1e3 * o.pull_m, 1e3 * o.d_min_m,
                 1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, o.rolling_moment, damping, o.interface_friction_deg);
+    if (o.fine_zone_m > 0.0)
+      std::printf("  zone 1 (paper 004): grains of %.3g times the size within %.3f m of the pipe\n", o.fine_scale, o.fine_zone_m);
     o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
