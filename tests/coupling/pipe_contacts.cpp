@@ -1,5 +1,5 @@
 // Particles on a pipe: statics against beam theory, equilibrium of reactions, Coulomb slip, action
-// and reaction to round-off, and a sphere rolling over a bent joint.
+// and reaction to round-off, a sphere rolling over a bent joint, and the rolling cap on a pipe.
 #include <doctest/doctest.h>
 
 #include <pipedem/pipedem.hpp>
@@ -342,5 +342,48 @@ TEST_CASE("a pipe on the floor wall without wall stiffness sinks through it; a n
   Simulator<EnergySoil, NewmarkPipe, none> energy_sim(tracked);
   lay_on_floor(energy_sim, 1e5, l);
   CHECK_THROWS_WITH_AS(energy_sim.prepare(), doctest::Contains("tracks energy"), input_error);
+}
+}  // namespace coupling_test
+
+namespace coupling_test {
+TEST_CASE("a grain rolling on a pipe is capped at eta_r r F_N, as on a wall, whatever the pipe's radius") {
+  // Yade's facets (paper 004's pipe) cap the rolling moment at eta_r times the grain's radius times
+  // F_N; a pipe ten times larger must not hold the grain ten times harder
+  using CS = contact::CundallStrack;
+  using Soil = dem::Soil<CS, contact::YadeRolling>;
+  using P = beam::Pipe<EulerBernoulli, LinearElastic, beam::SmallDisplacement, beam::Static>;
+  const double r = 0.02, overlap = 1e-4, spin = 100.0, eta = 0.01;
+  for (const double rp : {0.025, 0.25}) {
+    CAPTURE(rp);
+    Soil soil;
+    soil.law = {1e8, 0.7, 30.0};
+    soil.rolling = {.stiffness_coefficient = 0.15, .moment_coefficient = eta};
+    soil.gravity_mps2.setZero();
+    soil.time_step.time_step_s = 1e-5;  // spin * dt * k_r well above the cap
+    const double lever = r - 0.5 * overlap;
+    // spinning about y on top of the pipe, moving along it so that the contact point does not slip
+    soil.particles.add(Vec3(0.5, 0, rp + r - overlap), r, 2500.0, Vec3(lever * spin, 0, 0));
+    soil.particles.spin_radps.col(0) = Vec3(0, spin, 0);
+    const auto section = beam::AnnularSection::from_diameters(2 * rp, 1.6 * rp);
+    const LinearElastic steel{2e11, 0.3, 7850.0};
+    auto m = beam::Model::straight(Vec3(0, 0, 0), Vec3(1, 0, 0), 2, section, steel);
+    for (index_t k = 0; k < 3; ++k) m.fix(k);
+    Simulator<Soil, P, none> sim(soil);
+    PipeSetup<P, CS, contact::YadeRolling> setup{m, steel, {}, {PipeEnd::fixed, PipeEnd::fixed}, soil.law, soil.rolling};
+    setup.self_weight = false;
+    sim.set_pipe(setup);
+    sim.step();
+    REQUIRE(sim.pipe_contacts().touching() == 1);
+    for (const auto& c : sim.pipe_contacts().contacts()) {
+      if (!c.touching) continue;
+      const Vec3 x = sim.soil.particles.position_m.col(c.particle);
+      const double dist = std::hypot(x.y(), x.z()), li = r - 0.5 * (r + rp - dist);
+      const Vec3 n = Vec3(0, x.y(), x.z()) / dist;
+      // the torque less the tangential force's: what the rolling law applied
+      const Vec3 rolling = c.torque_on_particle_nm + li * n.cross(c.force_on_particle_n);
+      CHECK(rolling.norm() == doctest::Approx(eta * r * c.normal_force_n).epsilon(1e-9));
+      CHECK(rolling.y() < 0.0);  // against the spin
+    }
+  }
 }
 }  // namespace coupling_test

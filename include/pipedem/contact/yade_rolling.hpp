@@ -10,7 +10,7 @@
 namespace pipedem::contact {
 
 /// \brief K_r = beta_r ((r_A + r_B)/2)^2 K_T, |M_r| <= eta_r |F_N| (r_A + r_B)/2; against a wall the
-/// mean radius is the particle's radius.
+/// mean radius is the particle's radius (and against a pipe: coupling/pipe_contacts.hpp).
 struct YadeRolling {
   double stiffness_coefficient = 0.0;  ///< beta_r [-]
   double moment_coefficient = 0.0;     ///< eta_r [-]

@@ -208,7 +208,7 @@ class PipeContacts {
       md.kt = k.kt;
       md.ct = k.ct;
       if constexpr (has_rolling) {
-        md.kr = rolling.stiffness(k, r, pipe_radius_m);
+        md.kr = rolling.stiffness(k, r, std::numeric_limits<double>::infinity());  // the lever as in evaluate_group
         md.cr = rolling.damping();
       }
       md.radius_other = pipe_radius_m;
@@ -376,13 +376,19 @@ class PipeContacts {
       c.stored_j = contact::normal_spring_energy_j(kc, overlap) + 0.5 * kc.kt * c.history.spring_m.squaredNorm();
       [[maybe_unused]] contact::RollingParts rolled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
       if constexpr (has_rolling) {
-        if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, cp, kc, r.normal_n, c.history.rolling, dt, c.energy.rolling);
-        else rolled.moment_nm = rolling.moment(cp, kc, r.normal_n, c.history.rolling, dt);
+        // the rolling lever is the grain's radius, as against a wall: (r + R) / 2 would make a grain
+        // roll harder on a pipe the larger it is, without bound (a flat wall gives r); Yade's
+        // facets, which paper 004's pipe is made of, cap the moment at eta_r r F_N the same way
+        // (its facet-sphere geometry takes radii 2 r and r, the cap the smaller; Smilauer et al. 2015)
+        contact::ContactPoint on_wall = cp;
+        on_wall.radius_j_m = std::numeric_limits<double>::infinity();
+        if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, on_wall, kc, r.normal_n, c.history.rolling, dt, c.energy.rolling);
+        else rolled.moment_nm = rolling.moment(on_wall, kc, r.normal_n, c.history.rolling, dt);
         const Vec3& m = rolled.moment_nm;
         ti += m;
         mp -= m;
         if constexpr (requires { c.history.rolling.angle_rad; })
-          c.stored_j += 0.5 * rolling.stiffness(kc, ri, rp) * c.history.rolling.angle_rad.squaredNorm();
+          c.stored_j += 0.5 * rolling.stiffness(kc, ri, on_wall.radius_j_m) * c.history.rolling.angle_rad.squaredNorm();
       }
       if constexpr (tracks_energy) {
         // the same split as the soil's pairs: on the particle, and (opposite, at the axis) on the pipe
