@@ -11,7 +11,7 @@
 //                 [--porosity 0.41] [--rolling-moment 1] [--fine-zone 0] [--fine-scale 0.643]
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--seed 4] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
-//                 [--threads N] [--check] [--check-error] [--held-pipe] [--pipe-rolling] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
+//                 [--threads N] [--check] [--check-error] [--held-pipe] [--pipe-rolling-moment 0] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
 // SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
@@ -76,9 +76,9 @@ struct Options {
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
   bool check = false, check_error = false;
   bool held_pipe = false;  ///< the pipe held still while the soil settles (not let down with its bedding)
-  /// the pipe's contacts resist the grains' rolling as the grains' own contacts do (beta_r,
-  /// eta_r); off: the grains roll freely on the pipe. Paper 004 does not say which its facets did.
-  bool pipe_rolling = false;
+  /// eta_r of the pipe's contacts (with the grains' beta_r, the lever the grain's radius); 0: the
+  /// grains roll freely on the pipe. Paper 004 does not say what its facets did.
+  double pipe_rolling_moment = 0.0;
   examples::CheckpointOptions checkpoints;
 };
 
@@ -125,7 +125,8 @@ void add_pipe(S& sim, const Options& o, double friction_deg, bool sinks = false)
   // staggered coupling pumps energy into the undamped pipe and the soil around it never comes to
   // rest (measured: unbalanced force growing from 2 to 46 times the weight in 0.25 s); a rigid pull
   // is not damped by it
-  const Rolling rolling = o.pipe_rolling ? Rolling{.stiffness_coefficient = beta_r, .moment_coefficient = o.rolling_moment} : Rolling{};
+  const Rolling rolling =
+      o.pipe_rolling_moment > 0.0 ? Rolling{.stiffness_coefficient = beta_r, .moment_coefficient = o.pipe_rolling_moment} : Rolling{};
   sim.set_pipe({model, steel, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, ends, surface, rolling, o.beam_every, sinks});
 }
 
@@ -490,14 +491,14 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--held-pipe") o.held_pipe = true;
-      else if (key == "--pipe-rolling") o.pipe_rolling = true;
+      else if (key == "--pipe-rolling-moment") o.pipe_rolling_moment = args.number();
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
                                          "--porosity, --wall-friction, --rolling-moment, --fine-zone, --fine-scale, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
-                                         "--check, --check-error, --held-pipe, --pipe-rolling, --full, --checkpoint-every, --resume");
+                                         "--check, --check-error, --held-pipe, --pipe-rolling-moment, --full, --checkpoint-every, --resume");
     }
     // the pipe moves +x by the pull: its trailing end must stay outside the slice
     if (!(o.pull_m > 0.0 && o.pull_m <= pipe_overhang_m)) throw input_error("--pull", o.pull_m, "(0, 0.2] m (the pipe reaches 0.2 m beyond each periodic face)");
@@ -507,6 +508,7 @@ int main(int argc, char** argv) {
     check::in_range("--interface-friction", o.interface_friction_deg, 0.0, 60.0, "[0, 60] deg");
     check::in_range("--wall-friction", o.wall_friction_deg, 0.0, 60.0, "[0, 60] deg");
     check::in_range("--rolling-moment", o.rolling_moment, 0.0, 10.0, "[0, 10]");
+    check::in_range("--pipe-rolling-moment", o.pipe_rolling_moment, 0.0, 10.0, "[0, 10] (0: the grains roll freely on the pipe)");
     if (!(o.width_m > pipe_d + 4 * o.d_max_m)) throw input_error("--width", o.width_m, "> D + 4 d_max");
     if (!(o.bedding_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--bedding", o.bedding_m, "> D/2 + 2 d_max (the springline above the floor)");
     if (!(o.cover_m > 0.5 * pipe_d + 2 * o.d_max_m)) throw input_error("--cover", o.cover_m, "> D/2 + 2 d_max");
@@ -525,7 +527,8 @@ int main(int argc, char** argv) {
                 "K_T/K_N %.1f, phi %.0f deg, beta_r %.2f, eta_r %.1f, damping %.1f; pipe friction %.0f deg\n",
                 o.length_m, o.width_m, o.bedding_m, o.cover_m, pipe_d, pipe_t, 1e3 * pull_speed, 1e3 * o.pull_m, 1e3 * o.d_min_m,
                 1e3 * o.d_max_m, grain_density, grain_e / 1e6, stiffness_ratio, phi_micro, beta_r, o.rolling_moment, damping, o.interface_friction_deg);
-    if (o.pipe_rolling) std::printf("  the pipe's contacts resist rolling as the grains' do (--pipe-rolling)\n");
+    if (o.pipe_rolling_moment > 0.0)
+      std::printf("  the pipe's contacts resist rolling: beta_r %.2f, eta_r %.2f (--pipe-rolling-moment)\n", beta_r, o.pipe_rolling_moment);
     if (o.fine_zone_m > 0.0)
       std::printf("  zone 1 (paper 004): grains of %.3g times the size within %.3f m of the pipe\n", o.fine_scale, o.fine_zone_m);
     o.checkpoints.check_packing(o.packing);
