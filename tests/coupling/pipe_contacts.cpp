@@ -1,5 +1,6 @@
 // Particles on a pipe: statics against beam theory, equilibrium of reactions, Coulomb slip, action
-// and reaction to round-off, a sphere rolling over a bent joint, and the rolling cap on a pipe.
+// and reaction to round-off, a sphere rolling over a bent joint, and the rolling cap, stiffness and
+// stable step on a pipe.
 #include <doctest/doctest.h>
 
 #include <pipedem/pipedem.hpp>
@@ -346,43 +347,86 @@ TEST_CASE("a pipe on the floor wall without wall stiffness sinks through it; a n
 }  // namespace coupling_test
 
 namespace coupling_test {
+using RollingSoil = dem::Soil<contact::CundallStrack, contact::YadeRolling>;
+using StaticSteelPipe = beam::Pipe<EulerBernoulli, LinearElastic, beam::SmallDisplacement, beam::Static>;
+
+/// A grain of radius r on top of a pipe of radius rp along x, `overlap` into it, spinning about y and
+/// moving along the pipe so that its contact point does not slip.
+void add_grain_rolling_on_pipe(RollingSoil& soil, double r, double rp, double overlap, double spin_radps) {
+  soil.gravity_mps2.setZero();
+  soil.particles.add(Vec3(0.5, 0, rp + r - overlap), r, 2500.0, Vec3((r - 0.5 * overlap) * spin_radps, 0, 0));
+  soil.particles.spin_radps.col(0) = Vec3(0, spin_radps, 0);
+}
+
+/// A fixed steel pipe of radius rp from x = 0 to 1 m, two elements, contacts with the soil's laws.
+void set_fixed_steel_pipe(Simulator<RollingSoil, StaticSteelPipe, none>& sim, double rp) {
+  const auto section = beam::AnnularSection::from_diameters(2 * rp, 1.6 * rp);
+  const LinearElastic steel{2e11, 0.3, 7850.0};
+  auto m = beam::Model::straight(Vec3(0, 0, 0), Vec3(1, 0, 0), 2, section, steel);
+  for (index_t k = 0; k < 3; ++k) m.fix(k);
+  PipeSetup<StaticSteelPipe, contact::CundallStrack, contact::YadeRolling> setup{
+      m, steel, {}, {PipeEnd::fixed, PipeEnd::fixed}, sim.soil.law, sim.soil.rolling};
+  setup.self_weight = false;
+  sim.set_pipe(setup);
+}
+
+/// The rolling moment on the one touching grain: its torque less the tangential force's.
+template <class Sim, class Contact>
+Vec3 rolling_moment_on_grain(const Sim& sim, const Contact& c, double r, double rp) {
+  const Vec3 x = sim.soil.particles.position_m.col(c.particle);
+  const double dist = std::hypot(x.y(), x.z()), li = r - 0.5 * (r + rp - dist);
+  const Vec3 n = Vec3(0, x.y(), x.z()) / dist;
+  return c.torque_on_particle_nm + li * n.cross(c.force_on_particle_n);
+}
+
 TEST_CASE("a grain rolling on a pipe is capped at eta_r r F_N, as on a wall, whatever the pipe's radius") {
   // Yade's facets (paper 004's pipe) cap the rolling moment at eta_r times the grain's radius times
   // F_N; a pipe ten times larger must not hold the grain ten times harder
-  using CS = contact::CundallStrack;
-  using Soil = dem::Soil<CS, contact::YadeRolling>;
-  using P = beam::Pipe<EulerBernoulli, LinearElastic, beam::SmallDisplacement, beam::Static>;
   const double r = 0.02, overlap = 1e-4, spin = 100.0, eta = 0.01;
   for (const double rp : {0.025, 0.25}) {
     CAPTURE(rp);
-    Soil soil;
+    RollingSoil soil;
     soil.law = {1e8, 0.7, 30.0};
     soil.rolling = {.stiffness_coefficient = 0.15, .moment_coefficient = eta};
-    soil.gravity_mps2.setZero();
     soil.time_step.time_step_s = 1e-5;  // spin * dt * k_r well above the cap
-    const double lever = r - 0.5 * overlap;
-    // spinning about y on top of the pipe, moving along it so that the contact point does not slip
-    soil.particles.add(Vec3(0.5, 0, rp + r - overlap), r, 2500.0, Vec3(lever * spin, 0, 0));
-    soil.particles.spin_radps.col(0) = Vec3(0, spin, 0);
-    const auto section = beam::AnnularSection::from_diameters(2 * rp, 1.6 * rp);
-    const LinearElastic steel{2e11, 0.3, 7850.0};
-    auto m = beam::Model::straight(Vec3(0, 0, 0), Vec3(1, 0, 0), 2, section, steel);
-    for (index_t k = 0; k < 3; ++k) m.fix(k);
-    Simulator<Soil, P, none> sim(soil);
-    PipeSetup<P, CS, contact::YadeRolling> setup{m, steel, {}, {PipeEnd::fixed, PipeEnd::fixed}, soil.law, soil.rolling};
-    setup.self_weight = false;
-    sim.set_pipe(setup);
+    add_grain_rolling_on_pipe(soil, r, rp, overlap, spin);
+    Simulator<RollingSoil, StaticSteelPipe, none> sim(soil);
+    set_fixed_steel_pipe(sim, rp);
     sim.step();
     REQUIRE(sim.pipe_contacts().touching() == 1);
     for (const auto& c : sim.pipe_contacts().contacts()) {
       if (!c.touching) continue;
-      const Vec3 x = sim.soil.particles.position_m.col(c.particle);
-      const double dist = std::hypot(x.y(), x.z()), li = r - 0.5 * (r + rp - dist);
-      const Vec3 n = Vec3(0, x.y(), x.z()) / dist;
-      // the torque less the tangential force's: what the rolling law applied
-      const Vec3 rolling = c.torque_on_particle_nm + li * n.cross(c.force_on_particle_n);
+      const Vec3 rolling = rolling_moment_on_grain(sim, c, r, rp);
       CHECK(rolling.norm() == doctest::Approx(eta * r * c.normal_force_n).epsilon(1e-9));
       CHECK(rolling.y() < 0.0);  // against the spin
+    }
+  }
+}
+
+TEST_CASE("a grain's rolling stiffness on a pipe, and the stable step it sets, take the grain's radius as the lever") {
+  // paper 004 eq. 8: K_r = beta_r r^2 K_T with the lever of a wall (the cap above), K_T = alpha K_N and
+  // K_N = 2E r 2E R / (2E r + 2E R) (eq. 2); a lone rolling mode is stable below 2 sqrt(I / K_r)
+  const double r = 0.02, overlap = 1e-4, spin = 1.0, E = 1e8, alpha = 0.7, beta = 10.0;
+  for (const double rp : {0.025, 0.25}) {
+    CAPTURE(rp);
+    RollingSoil soil;
+    soil.law = {E, alpha, 30.0};
+    soil.rolling = {.stiffness_coefficient = beta, .moment_coefficient = 100.0};  // far below the cap
+    soil.time_step.time_step_s = 1e-6;
+    add_grain_rolling_on_pipe(soil, r, rp, overlap, spin);
+    Simulator<RollingSoil, StaticSteelPipe, none> sim(soil);
+    set_fixed_steel_pipe(sim, rp);
+    const double kn = (2 * E * r) * (2 * E * rp) / (2 * E * r + 2 * E * rp), kr = beta * r * r * alpha * kn;
+    const double inertia = sim.soil.particles.inertia_kgm2[0];
+    for (int k = 0; k < 3; ++k) sim.step();
+    // the rolling mode is the fastest here (beta_r 10: K_r / I = 25 K_T / m against 3.5 K_T / m); the
+    // simulator assumes two pipe contacts per grain, so omega^2 = 2 K_r / I
+    CHECK(sim.pipe_contact_time_step_limit_s() == doctest::Approx(2.0 * std::sqrt(inertia / (2.0 * kr))).epsilon(1e-12));
+    REQUIRE(sim.pipe_contacts().touching() == 1);
+    for (const auto& c : sim.pipe_contacts().contacts()) {
+      if (!c.touching) continue;
+      REQUIRE(c.history.rolling.angle_rad.norm() > 0.0);
+      CHECK(rolling_moment_on_grain(sim, c, r, rp).norm() == doctest::Approx(kr * c.history.rolling.angle_rad.norm()).epsilon(1e-9));
     }
   }
 }

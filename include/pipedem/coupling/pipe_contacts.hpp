@@ -63,6 +63,11 @@ class PipeContacts {
  public:
   static constexpr bool has_rolling = !is_none_v<Rolling>;
   static constexpr bool tracks_energy = !is_none_v<Energy>;
+  /// The pipe's radius as the rolling laws see it: a flat wall's, so that their lever is the grain's
+  /// radius. (r + R) / 2 would make a grain roll harder on a pipe the larger it is, without bound;
+  /// Yade's facets, which paper 004's pipe is made of, cap the moment at eta_r r F_N the same way
+  /// (its facet-sphere geometry takes radii 2 r and r, the cap the smaller; Smilauer et al. 2015).
+  static constexpr double rolling_partner_radius_m = std::numeric_limits<double>::infinity();
   struct History {
     Vec3 spring_m = Vec3::Zero();
     [[no_unique_address]] typename detail::rolling_history<Rolling>::type rolling{};
@@ -208,7 +213,7 @@ class PipeContacts {
       md.kt = k.kt;
       md.ct = k.ct;
       if constexpr (has_rolling) {
-        md.kr = rolling.stiffness(k, r, std::numeric_limits<double>::infinity());  // the lever as in evaluate_group
+        md.kr = rolling.stiffness(k, r, rolling_partner_radius_m);
         md.cr = rolling.damping();
       }
       md.radius_other = pipe_radius_m;
@@ -376,12 +381,8 @@ class PipeContacts {
       c.stored_j = contact::normal_spring_energy_j(kc, overlap) + 0.5 * kc.kt * c.history.spring_m.squaredNorm();
       [[maybe_unused]] contact::RollingParts rolled{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
       if constexpr (has_rolling) {
-        // the rolling lever is the grain's radius, as against a wall: (r + R) / 2 would make a grain
-        // roll harder on a pipe the larger it is, without bound (a flat wall gives r); Yade's
-        // facets, which paper 004's pipe is made of, cap the moment at eta_r r F_N the same way
-        // (its facet-sphere geometry takes radii 2 r and r, the cap the smaller; Smilauer et al. 2015)
         contact::ContactPoint on_wall = cp;
-        on_wall.radius_j_m = std::numeric_limits<double>::infinity();
+        on_wall.radius_j_m = rolling_partner_radius_m;
         if constexpr (tracks_energy) rolled = contact::rolling_parts(rolling, on_wall, kc, r.normal_n, c.history.rolling, dt, c.energy.rolling);
         else rolled.moment_nm = rolling.moment(on_wall, kc, r.normal_n, c.history.rolling, dt);
         const Vec3& m = rolled.moment_nm;
