@@ -26,8 +26,10 @@
 // step and prints the key numbers' relative differences (this run's error estimate for its
 // resolution).
 //
-// --full: a 1 m periodic slice of the same cross-section, grains 2.3-3.6 cm (Fraser River sand
-// scaled by 90-140, paper 004), pulled to 200 mm. Key numbers: peak F'_A = F_A / (gamma H pi D L) and the displacement
+// --full: a 1 m periodic slice of the same cross-section, grains 2.3-3.6 cm (28-44 mm after the
+// expansion: Fraser River sand's 0.26 mm scaled by 140, paper 004) with paper 004's zone 1, a ring
+// D / 2 thick about the pipe of grains 90 / 140 the size, pulled to 200 mm (options after --full
+// override it). Key numbers: peak F'_A = F_A / (gamma H pi D L) and the displacement
 // at the peak, post-peak F'_A, the ASCE (1984) value, the back-calculated K, and the radial pressure
 // on the pipe before and at the peak. --check exits non-zero unless the peak F'_A exceeds the ASCE
 // value by at least 10 % (the paper's finding: K0 underestimates the normal stress in dense sand).
@@ -163,6 +165,7 @@ dem::Packing build_packing(const Options& o) {
   // paper 004's zone 1 first (a cloud of the finer grains in the ring about the pipe, as dense as
   // the rest's), then the rest around it; the radius expansion grows both by one factor
   const double zone_r = 0.5 * pipe_d + o.fine_zone_m;
+  const auto sizes = dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m);
   std::size_t fine_placed = 0;
   if (o.fine_zone_m > 0.0) {
     const auto fine_sizes = dem::SizeDistribution::uniform_diameter(o.fine_scale * o.d_min_m, o.fine_scale * o.d_max_m);
@@ -174,11 +177,10 @@ dem::Packing build_packing(const Options& o) {
     const dem::CylinderKeepOut zone{pipe.a_m, pipe.b_m, zone_r};
     const auto outside_ring = [&](const Vec3& x, double r) { return pipe(x, r) || !zone(x, -r); };
     fine_placed = dem::random_cloud(soil.particles, fine_sizes, ring, outside_ring).placed;
-  }
-  const auto sizes = dem::SizeDistribution::uniform_diameter(o.d_min_m, o.d_max_m);
-  if (o.fine_zone_m > 0.0)  // as dense as the ring: the count of the box less the zone's cylinder
+    // the rest as dense as the ring: the count of the box less the zone's cylinder
     cloud.count = static_cast<std::size_t>(
         std::llround(cloud_fraction * ((cloud_hi - lo).prod() - pi * zone_r * zone_r * o.length_m) / (pi / 6.0 * sizes.mean_cube_m3())));
+  }
   const auto c = dem::random_cloud(soil.particles, sizes, cloud, dem::CylinderKeepOut{pipe.a_m, pipe.b_m, zone_r});
   std::printf("packing (%s): %zu grains of %.0f-%.0f mm", o.preparation.c_str(), c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m);
   if (fine_placed > 0)
@@ -494,6 +496,7 @@ int main(int argc, char** argv) {
       else if (key == "--pipe-rolling-moment") o.pipe_rolling_moment = args.number();
       else if (key == "--full") {
         o.length_m = 1.0, o.width_m = 2.5, o.bedding_m = 0.7, o.cover_m = 1.15, o.pull_m = 0.2, o.d_min_m = 0.023, o.d_max_m = 0.036;
+        o.fine_zone_m = 0.5 * pipe_d;  // paper 004's zone 1; its extent is only in the paper's fig. 2: D / 2 is our reading
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
