@@ -81,9 +81,15 @@ add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --
 add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide --d-min 0.02 --d-max 0.024 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_landslide)
 # the soil in triaxial compression at a tiny size: the peak deviator grows with the confining
-# pressure by at least 10 %, and each peak friction angle lies between 15 and 75 deg
-add_test(NAME example_geohazards_triaxial COMMAND geohazards --triaxial --d-min 0.02 --d-max 0.024 --sample-width 0.12
-         --confining 1000,4000 --axial-strain 0.03 --check --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_triaxial)
+# pressure by at least 10 %, and each peak friction angle lies between 15 and 75 deg (--check, in the
+# uninterrupted run); resumed from its last checkpoint (in the second test's compression, the first
+# test's result in the checkpoint), the run writes the same curves, peaks and frames
+add_test(NAME example_geohazards_triaxial
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>
+                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_triaxial checkpoint.bin
+                 triaxial.csv,triaxial_peaks.csv,triaxial_1000pa.pvd,triaxial_4000pa.pvd,triaxial_4000pa_2.vtu
+                 --triaxial --d-min 0.02 --d-max 0.024 --sample-width 0.12 --confining 1000,4000 --axial-strain 0.03 --check
+                 --checkpoint-every 0.05)
 # resumed from a checkpoint taken after the bonds are made, the run ends where it would have
 add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>

@@ -126,27 +126,19 @@ class Checkpoints {
 
 /// \brief A stop signal (SIGINT, SIGTERM) before the coupled run: while the packing is built
 /// (thrown by PourCheckpoints::save_if_stopped, after it wrote the pour's checkpoint), or in the
-/// triaxial test (thrown by stop_if_signalled(), no checkpoint). Caught in main by stopped_exit().
-/// Nothing is left half-written: the packing file is written only once the packing is built (and
-/// then through a temporary name).
+/// triaxial test (after it wrote its checkpoint). Caught in main by stopped_exit(). Nothing is left
+/// half-written: the packing file is written only once the packing is built (and then through a
+/// temporary name).
 struct Stopped : std::runtime_error {
-  Stopped(int signal, const char* phase, std::string checkpoint_path = {})
+  Stopped(int signal, const char* phase, std::string checkpoint_path)
       : std::runtime_error(phase), signal_number(signal), checkpoint(std::move(checkpoint_path)) {}
   int signal_number;
-  std::string checkpoint;  ///< the checkpoint written (a pour's: PourCheckpoints), or empty
+  std::string checkpoint;  ///< the checkpoint written
 };
-/// Throws Stopped if a stop signal has arrived (call after each phase that looks at the flag).
-inline void stop_if_signalled(const char* phase) {
-  if (const int s = pipedem::io::stop_signal()) throw Stopped(s, phase);
-}
-/// What main does with a Stopped: say where it stopped, and return 128 + the signal's number.
+/// What main does with a Stopped: say where it stopped and how to go on, and return 128 + the signal's number.
 inline int stopped_exit(const Stopped& s) {
-  if (s.checkpoint.empty())
-    std::printf("\nstopped by signal %d %s: no checkpoint (this phase cannot be resumed; the next run starts it afresh)\n",
-                s.signal_number, s.what());
-  else
-    std::printf("\nstopped by signal %d %s; wrote %s (continue with --resume %s)\n", s.signal_number, s.what(), s.checkpoint.c_str(),
-                s.checkpoint.c_str());
+  std::printf("\nstopped by signal %d %s; wrote %s (continue with --resume %s)\n", s.signal_number, s.what(), s.checkpoint.c_str(),
+              s.checkpoint.c_str());
   std::fflush(stdout);
   return 128 + s.signal_number;
 }

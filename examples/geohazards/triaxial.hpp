@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,10 +40,34 @@ struct TriaxialTest {
 /// The friction angle that the stresses mobilise with no cohesion: sin(phi) = (s1 - s3) / (s1 + s3).
 inline double mobilised_phi_deg(double s1, double s3) { return std::asin(std::clamp((s1 - s3) / (s1 + s3), -1.0, 1.0)) * 180.0 / pi; }
 
-/// One test at confining pressure `p3_pa` on the sample (its grains, and the cell [lo, hi]); its
-/// curve appended to `curve`.
-inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& sample, const Vec3& lo, const Vec3& hi, double p3_pa,
-                                  io::CsvTable& curve) {
+/// The first line of a triaxial run's checkpoint (<out>/checkpoint.bin).
+inline constexpr const char* triaxial_checkpoint_kind = "geohazards-triaxial-checkpoint 1";
+
+/// Where a triaxial run stands between two steps: the tests done, and the present test's phase and
+/// loop state. A checkpoint holds it beside the test's soil, its curve and its frames' list, so that
+/// a run stopped in any test goes on bit for bit (the sample is poured again: the pour is the same).
+struct TriaxialProgress {
+  std::vector<TriaxialTest> done;
+  bool compressing = false;            ///< false: consolidating
+  std::array<double, 6> inward_mps{};  ///< the pistons' speeds into the cell
+  double t_start = 0, next_checkpoint_s = 0;
+  bool consolidated = false;
+  TriaxialTest test;                   ///< the present test's numbers so far
+  double h0 = 0, v0 = 0, from = 0, s1_sum = 0, s3_sum = 0, peak_q = -1e300, next_frame = 0.025;
+  std::size_t n = 0, points = 0;
+  template <class Archive>
+  void state(Archive& ar) {
+    ar(done, compressing, inward_mps, t_start, next_checkpoint_s, consolidated, test, h0, v0, from, s1_sum, s3_sum, peak_q, next_frame, n,
+       points);
+  }
+};
+
+/// The next test (confining pressure o.confining_pa[g.done.size()]) on the sample (its grains, and
+/// the cell [lo, hi]), from its start or, with `resume`, from o.checkpoints.resume; its curve
+/// appended to `curve`, its result to g.done. Checkpoints every --checkpoint-every seconds of the
+/// test's simulated time, and when a stop signal arrives (then throws examples::Stopped).
+inline void triaxial_next(const Options& o, const dem::ParticleSet& sample, const Vec3& lo, const Vec3& hi, io::CsvTable& curve,
+                          TriaxialProgress& g, bool resume) {
   Soil soil = make_soil(o);
   soil.particles = sample;
   soil.gravity_mps2 = Vec3::Zero();  // the cell's pressure only
@@ -56,18 +81,51 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
     soil.walls.push_back(walls::Wall::plane(k % 2 ? hi : lo, n));
   }
   constexpr int base = 4, lid = 5;
-  soil.prepare();
+  const std::string path = o.out + "/checkpoint.bin";
+  std::optional<io::VtkSeries> frames;
+  auto frames_of = [&](double p3) { frames.emplace(o.out, "triaxial_" + std::to_string(static_cast<int>(std::lround(p3))) + "pa"); };
+  double p3_pa = 0;
+  if (resume) {
+    dem::load_checkpoint(soil, o.checkpoints.resume, [&](io::StateReader& r) {
+      r(g);
+      if (g.done.size() >= o.confining_pa.size()) throw input_error("--resume", o.checkpoints.resume, "a checkpoint of a test these --confining pressures still run");
+      p3_pa = o.confining_pa[g.done.size()];
+      frames_of(p3_pa);
+      r(curve, *frames);
+    }, triaxial_checkpoint_kind);
+    std::printf("resumed from %s in the test at %.0f Pa, t = %.6g s\n", o.checkpoints.resume.c_str(), p3_pa, soil.time_s());
+  } else {
+    soil.prepare();
+    std::vector<TriaxialTest> done = std::move(g.done);
+    g = TriaxialProgress{};
+    g.done = std::move(done);
+    p3_pa = o.confining_pa[g.done.size()];
+    frames_of(p3_pa);
+    g.t_start = soil.time_s();
+    g.next_checkpoint_s = g.t_start + o.checkpoints.every_s;
+  }
   const double dt = soil.dt_s();
+  auto save = [&] { dem::save_checkpoint(soil, path, [&](io::StateWriter& w) { w(g, curve, *frames); }, triaxial_checkpoint_kind); };
+  // between two steps, where the loop's state is whole: a checkpoint at the interval or at a stop signal
+  auto checkpoint = [&](const char* phase) {
+    if (o.checkpoints.every_s > 0 && soil.time_s() >= g.next_checkpoint_s) {
+      save();
+      g.next_checkpoint_s += o.checkpoints.every_s;
+    }
+    if (io::stop_signal()) {
+      save();
+      throw examples::Stopped(io::stop_signal(), phase, path);
+    }
+  };
   auto extent = [&](int axis) { return soil.walls[2 * axis + 1].point_m[axis] - soil.walls[2 * axis].point_m[axis]; };
   auto area = [&](int k) { return extent((k / 2 + 1) % 3) * extent((k / 2 + 2) % 3); };
   auto pressure = [&](int k) { return -soil.wall_load_n(static_cast<std::size_t>(k)).dot(soil.walls[k].normal) / area(k); };
-  std::array<double, 6> inward_mps{};
   auto piston = [&](int k) {  // the wall under p3 against the grains, its speed along its normal into the cell
     const double mass = bulk_density * area(k) * o.d_max_m;
     double f = (p3_pa - pressure(k)) * area(k);
-    f -= 0.7 * std::abs(f) * (inward_mps[k] > 0 ? 1.0 : inward_mps[k] < 0 ? -1.0 : 0.0);
-    inward_mps[k] += dt * f / mass;
-    soil.walls[k].velocity_mps = inward_mps[k] * soil.walls[k].normal;
+    f -= 0.7 * std::abs(f) * (g.inward_mps[k] > 0 ? 1.0 : g.inward_mps[k] < 0 ? -1.0 : 0.0);
+    g.inward_mps[k] += dt * f / mass;
+    soil.walls[k].velocity_mps = g.inward_mps[k] * soil.walls[k].normal;
   };
   auto lateral = [&] { return 0.25 * (pressure(0) + pressure(1) + pressure(2) + pressure(3)); };
   auto volume = [&] { return extent(0) * extent(1) * extent(2); };
@@ -76,65 +134,63 @@ inline TriaxialTest triaxial_once(const Options& o, const dem::ParticleSet& samp
     return dem::porosity(soil.particles, Vec3(w[0].point_m.x(), w[2].point_m.y(), w[4].point_m.z()),
                          Vec3(w[1].point_m.x(), w[3].point_m.y(), w[5].point_m.z()));
   };
-
-  // consolidation: every wall but the floor a piston, until each reads p3 within 1 % and the grains are at rest
-  const double t_start = soil.time_s();
-  bool consolidated = false;
-  for (;;) {
-    for (const int k : {0, 1, 2, 3, lid}) piston(k);
-    soil.step();
-    examples::stop_if_signalled("in the triaxial test's consolidation");
-    if (soil.time_s() - t_start < 0.05 || soil.step_count() % 100 != 0) continue;
-    bool at_pressure = true;
-    for (int k = 0; k < 6; ++k) at_pressure = at_pressure && std::abs(pressure(k) - p3_pa) < 0.01 * p3_pa;
-    const double kinetic = soil.particles.kinetic_energy_j(), scale = p3_pa * volume() * 1e-6;  // against the work p V 1e-6
-    consolidated = at_pressure && kinetic < scale;
-    if (consolidated || soil.time_s() - t_start > 2.0) break;
-  }
-  if (o.bond_strength_pa > 0) soil.bond_contacts();
   auto bonds = [&] {
     std::size_t b = 0;
     for (const auto& h : soil.particle_contacts().history) b += h.bond.bonded;
     return b;
   };
-  TriaxialTest t{.confining_pa = p3_pa, .porosity = cell_porosity(), .grains = soil.particles.size(),
-                 .bonds_at_start = bonds()};
-  std::printf("  p3 %.0f Pa: consolidated in %.3f s%s, porosity %.3f, %zu bonds\n", p3_pa, soil.time_s() - t_start,
-              consolidated ? "" : " (not every wall within 1 % of the pressure, or not at rest: stopped at 2 s)", t.porosity, t.bonds_at_start);
 
-  // compression: the lid down at the strain rate, the floor still, the side walls pistons
-  const double h0 = extent(2), v0 = volume();
-  soil.walls[base].velocity_mps.setZero();
-  soil.walls[lid].velocity_mps = Vec3(0, 0, -o.strain_rate_ps * h0);
-  io::VtkSeries frames(o.out, "triaxial_" + std::to_string(static_cast<int>(std::lround(p3_pa))) + "pa");
-  frames.write(soil.particles, soil.time_s());
+  if (!g.compressing) {
+    // consolidation: every wall but the floor a piston, until each reads p3 within 1 % and the grains are at rest
+    for (;;) {
+      checkpoint("in the triaxial test's consolidation");
+      for (const int k : {0, 1, 2, 3, lid}) piston(k);
+      soil.step();
+      if (soil.time_s() - g.t_start < 0.05 || soil.step_count() % 100 != 0) continue;
+      bool at_pressure = true;
+      for (int k = 0; k < 6; ++k) at_pressure = at_pressure && std::abs(pressure(k) - p3_pa) < 0.01 * p3_pa;
+      const double kinetic = soil.particles.kinetic_energy_j(), scale = p3_pa * volume() * 1e-6;  // against the work p V 1e-6
+      g.consolidated = at_pressure && kinetic < scale;
+      if (g.consolidated || soil.time_s() - g.t_start > 2.0) break;
+    }
+    if (o.bond_strength_pa > 0) soil.bond_contacts();
+    g.test = TriaxialTest{.confining_pa = p3_pa, .porosity = cell_porosity(), .grains = soil.particles.size(), .bonds_at_start = bonds()};
+    std::printf("  p3 %.0f Pa: consolidated in %.3f s%s, porosity %.3f, %zu bonds\n", p3_pa, soil.time_s() - g.t_start,
+                g.consolidated ? "" : " (not every wall within 1 % of the pressure, or not at rest: stopped at 2 s)", g.test.porosity,
+                g.test.bonds_at_start);
+    // compression: the lid down at the strain rate, the floor still, the side walls pistons
+    g.h0 = extent(2), g.v0 = volume();
+    soil.walls[base].velocity_mps.setZero();
+    soil.walls[lid].velocity_mps = Vec3(0, 0, -o.strain_rate_ps * g.h0);
+    frames->write(soil.particles, soil.time_s());
+    g.compressing = true;
+  }
   // the loads jump from step to step as force chains form and buckle: each point is the mean over 0.25 % of strain
   const double interval = 0.0025;
-  double s1_sum = 0, s3_sum = 0, peak_q = -1e300, next_frame = 0.025;
-  std::size_t n = 0, points = 0;
-  for (double from = 0; from < o.axial_strain - 1e-12;) {
+  TriaxialTest& t = g.test;
+  while (g.from < o.axial_strain - 1e-12) {
+    checkpoint("in the triaxial test's compression");
     for (const int k : {0, 1, 2, 3}) piston(k);
     soil.step();
-    examples::stop_if_signalled("in the triaxial test's compression");
-    const double strain = 1.0 - extent(2) / h0;
-    s1_sum += 0.5 * (pressure(base) + pressure(lid)), s3_sum += lateral(), ++n;
-    if (strain < from + interval) continue;
-    const double s1 = s1_sum / n, s3 = s3_sum / n, phi = mobilised_phi_deg(s1, s3);
-    curve.add({p3_pa, from + 0.5 * interval, s1, s3, 1.0 - volume() / v0, phi});
-    if (s1 - s3 > peak_q) peak_q = s1 - s3, t.sigma1_pa = s1, t.sigma3_pa = s3, t.peak_strain = from + 0.5 * interval, t.peak_phi_deg = phi;
+    const double strain = 1.0 - extent(2) / g.h0;
+    g.s1_sum += 0.5 * (pressure(base) + pressure(lid)), g.s3_sum += lateral(), ++g.n;
+    if (strain < g.from + interval) continue;
+    const double s1 = g.s1_sum / g.n, s3 = g.s3_sum / g.n, phi = mobilised_phi_deg(s1, s3);
+    curve.add({p3_pa, g.from + 0.5 * interval, s1, s3, 1.0 - volume() / g.v0, phi});
+    if (s1 - s3 > g.peak_q) g.peak_q = s1 - s3, t.sigma1_pa = s1, t.sigma3_pa = s3, t.peak_strain = g.from + 0.5 * interval, t.peak_phi_deg = phi;
     t.end_phi_deg = phi;
-    from += interval, s1_sum = s3_sum = 0, n = 0;
-    if (++points % 4 == 0) {
+    g.from += interval, g.s1_sum = g.s3_sum = 0, g.n = 0;
+    if (++g.points % 4 == 0) {
       std::printf("\r  p3 %.0f Pa: axial strain %4.1f %%, sigma_1 %7.0f Pa, sigma_3 %7.0f Pa, phi %4.1f deg (peak %4.1f at %4.1f %%)   ", p3_pa,
                   100 * strain, s1, s3, phi, t.peak_phi_deg, 100 * t.peak_strain);
       std::fflush(stdout);
     }
-    if (strain >= next_frame) frames.write(soil.particles, soil.time_s()), next_frame += 0.025;
+    if (strain >= g.next_frame) frames->write(soil.particles, soil.time_s()), g.next_frame += 0.025;
   }
-  frames.write(soil.particles, soil.time_s());
+  frames->write(soil.particles, soil.time_s());
   t.bonds_at_end = bonds();
   std::printf("\n");
-  return t;
+  g.done.push_back(t);
 }
 
 /// Mohr-Coulomb through the tests' peaks: (s1 - s3) / 2 = c cos(phi) + (s1 + s3) / 2 sin(phi) by
@@ -171,7 +227,7 @@ inline int triaxial(const Options& o) {
               joined(o.confining_pa, ", ").c_str(), o.strain_rate_ps, 100 * o.axial_strain);
   const Vec3 lo(0, -0.5 * b, 0), hi(b, 0.5 * b, 2 * b);
   Soil poured = make_soil(o);
-  pour(poured, o, lo, hi).done();  // no more use for the pour's checkpoint: a test stopped later starts again from the cloud
+  pour(poured, o, lo, hi).done();  // no more use for the pour's checkpoint: a test's checkpoint pours the sample again (the same bits)
   auto& p = poured.particles;
   p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
   double top = 0;
@@ -181,11 +237,16 @@ inline int triaxial(const Options& o) {
   std::printf("  %zu grains, porosity %.3f as poured, grain density %.0f kg/m^3 for a bulk density of %.0f\n", p.size(), n, grain_density,
               bulk_density);
   io::CsvTable curve(o.out + "/triaxial.csv", {"confining_pa", "axial_strain", "sigma1_pa", "sigma3_pa", "volumetric_strain", "phi_mobilised_deg"});
-  std::vector<TriaxialTest> tests;
-  for (const double p3 : o.confining_pa) {
-    tests.push_back(triaxial_once(o, p, lo, Vec3(hi.x(), hi.y(), top), p3, curve));
+  TriaxialProgress g;
+  bool resume = !o.checkpoints.resume.empty() && !o.checkpoints.resumes_pour();  // a pour's checkpoint is the pour's, above
+  if (resume && io::checkpoint_kind(o.checkpoints.resume) != triaxial_checkpoint_kind)
+    throw input_error("--resume", o.checkpoints.resume, "a checkpoint of --triaxial (its first line: geohazards-triaxial-checkpoint 1)");
+  while (g.done.size() < o.confining_pa.size()) {
+    triaxial_next(o, p, lo, Vec3(hi.x(), hi.y(), top), curve, g, resume);
+    resume = false;
     curve.write();
   }
+  const std::vector<TriaxialTest>& tests = g.done;
   io::CsvTable peaks(o.out + "/triaxial_peaks.csv", {"confining_pa", "sigma1_pa", "sigma3_pa", "peak_axial_strain", "peak_phi_deg", "end_phi_deg"});
   std::printf("\n%-14s %7s %9s %11s %11s %10s %10s %9s %14s\n", "confining, Pa", "grains", "porosity", "sigma_1, Pa", "sigma_3, Pa", "at strain",
               "peak phi", "end phi", "bonds start/end");

@@ -4,6 +4,8 @@
 
 #include <omp.h>
 
+#include <filesystem>
+
 #include "../support/scenes.hpp"
 
 namespace soil_test {
@@ -191,6 +193,24 @@ TEST_CASE("wall loads: grains come to rest in a box and its walls carry their we
   CHECK(soil.wall_load_n(1).x() > 0.0);
   for (std::size_t w = 0; w < soil.walls.size(); ++w) CHECK((tracked.wall_load_n(w) - soil.wall_load_n(w)).norm() < 1e-9 * weight.norm());
   CHECK_THROWS_AS(soil.wall_load_n(soil.walls.size()), input_error);
+}
+
+TEST_CASE("a soil read back from its checkpoint reads the wall loads of its last step, to the bit") {
+  // a servo wall (a triaxial cell's piston) reads the last step's loads before the next step: a
+  // resumed run must read what the stopped one would have (independent reference: the soil saved)
+  Frictional<search::VerletCells> soil, back;
+  for (auto* s : {&soil, &back}) {
+    configure(*s);
+    s->keep_wall_loads = true;
+    test::lattice(*s, 4, 3e-3, 5e-3);
+  }
+  for (int k = 0; k < 2000; ++k) soil.step();
+  const auto path = std::filesystem::temp_directory_path() / "pipedem_wall_loads_checkpoint.bin";
+  dem::save_checkpoint(soil, path, [](io::StateWriter&) {});
+  dem::load_checkpoint(back, path, [](io::StateReader&) {});
+  std::filesystem::remove(path);
+  REQUIRE(soil.wall_load_n(4).norm() > 0.0);
+  for (std::size_t w = 0; w < soil.walls.size(); ++w) CHECK(back.wall_load_n(w) == soil.wall_load_n(w));  // exact, element by element
 }
 
 TEST_CASE("bad input throws input_error naming the field, its value and the allowed range") {

@@ -403,6 +403,9 @@ class Soil {
     pair_torque_.resize(3, 2 * static_cast<Eigen::Index>(pp_.size()));
     wall_force_.resize(3, static_cast<Eigen::Index>(wp_.size()));
     wall_torque_.resize(3, static_cast<Eigen::Index>(wp_.size()));
+    // the wall loads of the last force evaluation, which wall_load_n reads before the next step (a
+    // servo piston's force): a resumed run must read what the stopped one would have
+    if (keep_wall_loads || tracks_energy) ar(wall_force_);
   }
   const contact_list_type& wall_contacts() const { return wp_; }
 
