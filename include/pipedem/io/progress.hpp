@@ -8,7 +8,8 @@
 namespace pipedem::io {
 
 /// \brief Prints at most every `interval_s` of wall time to stderr: step k/n, simulated time,
-/// caller's extra text (e.g. the fault offset), ETA, and particle-steps per second.
+/// caller's extra text (e.g. the fault offset), ETA, and particle-steps per second. Standard output
+/// is flushed first, so that a log of both streams keeps their order.
 class Progress {
  public:
   Progress(std::size_t total_steps, std::size_t particles, double interval_s = 2.0)
@@ -22,6 +23,9 @@ class Progress {
     const double rate = step > 0 ? elapsed / static_cast<double>(step) : 0.0;
     const double eta = rate * static_cast<double>(total_ - std::min(step, total_));
     const double ps = elapsed > 0 ? static_cast<double>(step) * static_cast<double>(particles_) / elapsed : 0.0;
+    // what the program printed before this line comes before it also where both streams go to
+    // one file (stdout is fully buffered there, stderr not)
+    std::fflush(stdout);
     std::fprintf(stderr, "step %zu/%zu  t = %.5g s  %s  elapsed %.1f s  ETA %.1f s  %.3g particle-steps/s\n", step,
                  total_, time_s, extra.c_str(), elapsed, eta, ps);
   }
