@@ -213,14 +213,16 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
       "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
       "set title 'paper 003: " + gauge + " strain along the pipe, " + what + " (DEM, scaled)'\n"
       "set xlabel 'x [m] from the left end'\nset ylabel '" + gauge + " strain [%]'\nset grid\n" +
-      (uplift ? "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : "") +
+      (uplift ? "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : slide ? "" : "set key below\n") +
       (slide ? "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2\nset arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : "") +
       "plot 'profile_25pct.csv' using 3:($" + column + "*100) with lines lw 2 title '25 %', "
       "'profile_50pct.csv' using 3:($" + column + "*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($" + column +
       "*100) with lines lw 2 title '100 %'" +
-      (slide ? std::string("\n")
-             : ", 'measured.csv' using 1:2 with " + std::string(uplift ? "points pt 7 ps 1.5" : "points pt 2 ps 1.5") +
-                   " title 'paper 003, measured peaks at the full movement'\n");
+      (slide    ? std::string("\n")
+       : uplift ? std::string(", 'measured.csv' using 1:2 with points pt 7 ps 1.5 title 'paper 003, measured at S6 and S8 at the full movement'\n")
+                // the settlement's measured peaks come without positions: levels across the pipe, not points at its ends
+                : std::string(", 'measured.csv' using 1:($2 > 0 ? $2 : 1/0) with lines dt 2 lw 2 lc rgb 'dark-orange' title 'paper 003, measured peak tension', "
+                              "'measured.csv' using 1:($2 < 0 ? $2 : 1/0) with lines dt 2 lw 2 lc rgb 'dark-red' title 'paper 003, measured peak compression'\n"));
   if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on geohazards.plt, left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   RunResult result{0, c.tension, c.compression, gauged_at(end, 0.75, slide), gauged_at(end, 1.05, slide)};

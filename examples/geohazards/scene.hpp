@@ -79,37 +79,32 @@ inline Soil make_soil(const Options& o) {
   return soil;
 }
 
-/// How pour() deposits the ground: the step, the cloud's size, and when the packing counts as at rest.
-struct PourSettings {
-  double step_fraction = 0.2;     ///< of the stable step
-  double settled_fraction = 0.6;  ///< the solid fraction the cloud's height is sized for (the grains above the ground are removed)
-  double kinetic_energy_ratio = 1e-5, unbalanced_force_ratio = 0.05;  ///< at rest (dem::SettleCriteria)
-};
-
-/// \brief The pour of a hazard's ground. The landslide's (53,000 grains, the paper's full width)
-/// differs, to keep its default run within 5 minutes on 2 cores (its pour 46 s instead of 138 s,
-/// 2026-12-21); the other hazards' pours stay as they were measured:
-/// - 0.4 of the stable step instead of 0.2: a deposition needs stability, not accuracy (porosity
+/// \brief How pour() deposits a ground or a triaxial sample. Since late on 2026-12-21 every hazard and the
+/// triaxial sample pour as the landslide did from 2026-12-21, to keep the default runs within 5
+/// minutes on 2 cores (the uplift's pour 3x shorter; docs/geohazards.md). Before, the other hazards
+/// took 0.2 of the stable step, a cloud sized for a settled solid fraction of 0.6, and a rest at a
+/// kinetic energy ratio of 1e-5 and an unbalanced force of 0.05:
+/// - 0.4 of the stable step: a deposition needs stability, not accuracy (the landslide's porosity
 ///   0.507 against 0.504);
-/// - a cloud sized for a settled solid fraction of 0.55 instead of 0.6 (60,600 grains poured
-///   instead of 66,000);
-/// - at rest at a kinetic energy ratio of 1e-3 and an unbalanced force of 0.15 instead of 1e-5
-///   and 0.05 (0.70 s of deposition instead of 0.95 s with 1e-4, 1.13 s with 1e-5). Its last
-///   motions would not survive the run anyway: loaded into the run's stiffer contacts the packing
-///   jumps apart (rms speed 0.18 m/s at 0.05 s) and collapses.
-inline PourSettings pour_settings(const std::string& hazard) {
-  if (hazard == "landslide") return {.step_fraction = 0.4, .settled_fraction = 0.55, .kinetic_energy_ratio = 1e-3, .unbalanced_force_ratio = 0.15};
-  return {};
-}
+/// - a cloud sized for a settled solid fraction of 0.55 (the packing still overfills the box: the
+///   grains above the ground's height are removed);
+/// - at rest at a kinetic energy ratio of 1e-3 and an unbalanced force of 0.15. The last motions
+///   would not survive the run anyway: loaded into the run's stiffer contacts the packing jumps
+///   apart (rms speed 0.18 m/s at 0.05 s) and collapses, which the hazard's settling waits out.
+struct PourSettings {
+  double step_fraction = 0.4;      ///< of the stable step
+  double settled_fraction = 0.55;  ///< the solid fraction the cloud's height is sized for
+  double kinetic_energy_ratio = 1e-3, unbalanced_force_ratio = 0.15;  ///< at rest (dem::SettleCriteria)
+};
 
 /// Random cloud, deposition under gravity into the box [lo, hi] (walls on five sides, open at
 /// the top; hi.z the ground's height): local damping 0.7, no bonds yet, the grains 25x softer so
 /// that the step is 5x longer (the overlaps at rest reach about 2 % of a radius at the floor); the
-/// rest as pour_settings(o.hazard). `soil` (as make_soil made it) is left at rest, grains above the
+/// rest as PourSettings. `soil` (as make_soil made it) is left at rest, grains above the
 /// height not yet removed; the pour's checkpoints are returned, for the caller to remove (done())
 /// once what it builds from the pour is saved.
 inline examples::PourCheckpoints<Soil> pour(Soil& soil, const Options& o, const Vec3& lo, const Vec3& hi) {
-  const PourSettings settings = pour_settings(o.hazard);
+  const PourSettings settings;
   soil.integrator.coefficient = 0.7;
   soil.law.young_modulus_pa /= 25.0;
   soil.wall_law->young_modulus_pa /= 25.0;
