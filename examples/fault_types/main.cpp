@@ -157,7 +157,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   // by the end the moved block has left the measuring boxes partly empty
   const double r_pipe = 0.5 * pipe_d;
   struct GroundState {
-    double bulk_kgpm3 = 0, top_m = 0;
+    double bulk_kgpm3 = 0, top_m = 0, coordination = 0;
     bool at_end = false;  ///< measured at the end (the run never observed the fault's start)
   };
   auto measure_ground = [&](const auto& s) {
@@ -169,7 +169,8 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
       solid += (1.0 - dem::porosity(s.soil.particles, a, b)) * v;
       volume += v;
     }
-    return GroundState{grain_density * solid / volume, dem::surface_height_m(s.soil.particles, 0.1 * length, 0.3 * length, lo.y(), hi.y())};
+    return GroundState{grain_density * solid / volume, dem::surface_height_m(s.soil.particles, 0.1 * length, 0.3 * length, lo.y(), hi.y()),
+                       dem::coordination_number(s.soil)};
   };
   GroundState ground;
   bool measured = false;
@@ -229,9 +230,10 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   }
   std::printf("grains outside the container at the end: %zu of %zu\n", outside, n);
   const double burial = top - pipe_z;
-  std::printf("settled ground%s: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), surface at z = %.3f m, burial %.3f m\n",
+  std::printf("settled ground%s: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), coordination %.2f, surface at z = %.3f m, "
+              "burial %.3f m\n",
               ground.at_end ? " (measured at the end: the run never observed the settled state)" : " as the fault started", bulk,
-              1.0 - bulk / grain_density, top, burial);
+              1.0 - bulk / grain_density, ground.coordination, top, burial);
   auto springs = soil::Springs::ala({pipe_d, std::max(burial, 0.5 * pipe_d), bulk * 9.81, phi_deg});
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);
   baseline.run((fault.duration_s() - o.settle_s) / 60.0, {}, fault.duration_s());

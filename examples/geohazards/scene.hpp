@@ -148,13 +148,15 @@ inline dem::Packing build_packing(const Options& o) {
   const Vec3 lo(0, -0.5 * o.width_m, 0), hi(box_length, 0.5 * o.width_m, height);
   Soil soil = make_soil(o);
   const auto checkpoints = pour(soil, o, lo, hi);
+  const double coordination = dem::coordination_number(soil);  // the poured bed's, before the cuts
   auto& p = soil.particles;
   p.erase_if([&](index_t i) { return p.position_m(2, i) > height; });
   dem::remove_inside(p, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_d});
   const double n = dem::porosity(p, Vec3(0.05, lo.y(), 0.01), Vec3(box_length - 0.05, hi.y(), pipe_z - 0.5 * pipe_d - 0.01));
   const double grain_density = to_bulk_density(p, n);
-  std::printf("  ground: %zu grains, porosity %.3f below the pipe, grain density %.0f kg/m^3 for a bulk density of %.0f, %.0f s\n", p.size(), n,
-              grain_density, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f (poured bed), grain density %.0f kg/m^3 for a bulk "
+              "density of %.0f, %.0f s\n",
+              p.size(), n, coordination, grain_density, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
   checkpoints.done();
   return {p, lo, hi};

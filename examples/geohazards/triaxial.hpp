@@ -228,14 +228,15 @@ inline int triaxial(const Options& o) {
   const Vec3 lo(0, -0.5 * b, 0), hi(b, 0.5 * b, 2 * b);
   Soil poured = make_soil(o);
   pour(poured, o, lo, hi).done();  // no more use for the pour's checkpoint: a test's checkpoint pours the sample again (the same bits)
+  const double coordination = dem::coordination_number(poured);
   auto& p = poured.particles;
   p.erase_if([&](index_t i) { return p.position_m(2, i) > hi.z(); });
   double top = 0;
   for (index_t i = 0; i < p.size(); ++i) top = std::max(top, p.position_m(2, i) + p.radius_m[static_cast<Eigen::Index>(i)]);
   const double n = dem::porosity(p, Vec3(lo.x(), lo.y(), 0.01), Vec3(hi.x(), hi.y(), hi.z() - o.d_max_m));
   const double grain_density = to_bulk_density(p, n);
-  std::printf("  %zu grains, porosity %.3f as poured, grain density %.0f kg/m^3 for a bulk density of %.0f\n", p.size(), n, grain_density,
-              bulk_density);
+  std::printf("  %zu grains, porosity %.3f as poured, coordination %.2f, grain density %.0f kg/m^3 for a bulk density of %.0f\n", p.size(), n,
+              coordination, grain_density, bulk_density);
   io::CsvTable curve(o.out + "/triaxial.csv", {"confining_pa", "axial_strain", "sigma1_pa", "sigma3_pa", "volumetric_strain", "phi_mobilised_deg"});
   TriaxialProgress g;
   bool resume = !o.checkpoints.resume.empty() && !o.checkpoints.resumes_pour();  // a pour's checkpoint is the pour's, above
