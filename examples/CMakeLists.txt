@@ -74,11 +74,12 @@ add_executable(geohazards geohazards/main.cpp)
 target_link_libraries(geohazards PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(geohazards PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/geohazards)
 # the direction at a tiny size: crown tension near the fault on the rising side at least 10 % above the compression
-add_test(NAME example_geohazards COMMAND geohazards --width 0.15 --d-min 0.02 --d-max 0.024 --check
+# (26-32 mm grains, the box as narrow as they allow, D + 4 d_max: 4,664 grains)
+add_test(NAME example_geohazards COMMAND geohazards --width 0.18 --d-min 0.026 --d-max 0.032 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_out)
 # the landslide's direction at a tiny size: the slide-facing springline most compressed in the
 # zone's middle, more than 10 % beyond its compression outside the zone
-add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide --d-min 0.02 --d-max 0.024 --check
+add_test(NAME example_geohazards_landslide COMMAND geohazards --hazard landslide --d-min 0.026 --d-max 0.032 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/test_landslide)
 # the soil in triaxial compression at a tiny size: the peak deviator grows with the confining
 # pressure by at least 10 %, and each peak friction angle lies between 15 and 75 deg (--check, in the
@@ -94,7 +95,7 @@ add_test(NAME example_geohazards_triaxial
 add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>
                  ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end_total.csv,profile_end.csv,geohazards.csv,geohazards.pvd,pipe.pvd
-                 --width 0.15 --d-min 0.02 --d-max 0.024 --uplift 0.02 --checkpoint-every 0.07)
+                 --width 0.18 --d-min 0.026 --d-max 0.032 --uplift 0.02 --checkpoint-every 0.07)
 
 # what a scene does not need is left out of its binary: the settle scene includes pipedem.hpp whole
 # but links no beam code (strike_slip is the control that must carry some)
