@@ -161,7 +161,10 @@ std::string message_of(F&& f) {
   return "no input_error";
 }
 
-TEST_CASE("wall loads: grains come to rest in a box and its walls carry their weight") {
+// slow (25,000 steps of two soils, about a minute under the sanitizers): the sanitizer pass still
+// runs the scattering path's wall loads (the checkpoint test below) and the gathering path's wall
+// forces (the lid's energy test, tests/dem/energy.cpp)
+TEST_CASE("wall loads: grains come to rest in a box and its walls carry their weight" * doctest::test_suite("slow")) {
   // At rest the walls hold the grains up: the loads on them add up to the grains' weight, sum m g
   // (Newton), the grains push the side walls outwards, and the floor carries what the side walls'
   // friction does not. Read from the scattering path and from the gather path of an
