@@ -79,11 +79,11 @@ inline Soil make_soil(const Options& o) {
   return soil;
 }
 
-/// \brief How pour() deposits a ground or a triaxial sample. Since late on 2026-12-21 every hazard and the
-/// triaxial sample pour as the landslide did from 2026-12-21, to keep the default runs within 5
-/// minutes on 2 cores (the uplift's pour 3x shorter; docs/geohazards.md). Before, the other hazards
-/// took 0.2 of the stable step, a cloud sized for a settled solid fraction of 0.6, and a rest at a
-/// kinetic energy ratio of 1e-5 and an unbalanced force of 0.05:
+/// \brief How pour() deposits a ground or a triaxial sample: for every hazard and the triaxial
+/// sample as for the landslide since its run-time change, to keep the default runs within 5 minutes
+/// on 2 cores (the uplift's pour 3x shorter; docs/geohazards.md). Before, the other hazards took 0.2
+/// of the stable step, a cloud sized for a settled solid fraction of 0.6, and a rest at a kinetic
+/// energy ratio of 1e-5 and an unbalanced force of 0.05:
 /// - 0.4 of the stable step: a deposition needs stability, not accuracy (the landslide's porosity
 ///   0.507 against 0.504);
 /// - a cloud sized for a settled solid fraction of 0.55 (the packing still overfills the box: the

@@ -21,9 +21,9 @@ TEST_CASE("a log of both streams has the program's lines and the progress line i
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    std::setvbuf(stdout, nullptr, _IOFBF, 1 << 16);  // a file's buffering, whatever the parent's stdout is
+    if (!std::freopen(path, "w", stdout)) _exit(3);
+    dup2(fileno(stdout), STDERR_FILENO);              // one open file, one offset, as `> log 2>&1` makes it
+    std::setvbuf(stdout, nullptr, _IOFBF, 1 << 16);  // a file's buffering (set before the stream's first use)
     std::printf("packing: 100 grains\n");
     pipedem::io::Progress progress(10, 100);
     progress.update(5, 0.5, "ground 0 m", true);
@@ -34,6 +34,8 @@ TEST_CASE("a log of both streams has the program's lines and the progress line i
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
   close(fd);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
