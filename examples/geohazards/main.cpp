@@ -200,9 +200,22 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
     std::printf("(the gauges read changes since the hazard began; the buried pipe had %s strains from %.3f %% to %.3f %% before it)\n",
                 gauge.c_str(), 100 * b.compression, 100 * b.tension);
   }
+  // what the plot marks, by hazard: the fault's or the zone's edges, and the measured peaks
   io::CsvTable measured(o.out + "/measured.csv", {"x_m", "crown_strain_pct"});
-  if (uplift) measured.add({0.75, -0.39}), measured.add({1.05, 1.12});  // S6 and S8 at 100 mm
-  else if (!slide) measured.add({0.0, paper_t}), measured.add({box_length, paper_t}), measured.add({0.0, paper_c}), measured.add({box_length, paper_c});
+  std::string marks, measured_curves = "\n";
+  if (uplift) {
+    measured.add({0.75, -0.39}), measured.add({1.05, 1.12});  // S6 and S8 at 100 mm
+    marks = "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n";
+    measured_curves = ", 'measured.csv' using 1:2 with points pt 7 ps 1.5 title 'paper 003, measured at S6 and S8 at the full movement'\n";
+  } else if (slide) {  // paper 003 plots the measured landslide strains (fig. 12) but its text gives no values
+    marks = "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2\nset arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n";
+  } else {  // the settlement's measured peaks come without positions: levels across the pipe, not points at its ends
+    measured.add({0.0, paper_t}), measured.add({box_length, paper_t}), measured.add({0.0, paper_c}), measured.add({box_length, paper_c});
+    marks = "set key below\n";
+    measured_curves =
+        ", 'measured.csv' using 1:($2 > 0 ? $2 : 1/0) with lines dt 2 lw 2 lc rgb 'dark-orange' title 'paper 003, measured peak tension', "
+        "'measured.csv' using 1:($2 < 0 ? $2 : 1/0) with lines dt 2 lw 2 lc rgb 'dark-red' title 'paper 003, measured peak compression'\n";
+  }
   measured.write();
   const std::string mm = std::to_string(static_cast<int>(std::lround(1e3 * o.uplift_m))) + " mm";
   const std::string what = uplift  ? "uplift of the right block by " + mm
@@ -212,17 +225,10 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
   const std::string plot =
       "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
       "set title 'paper 003: " + gauge + " strain along the pipe, " + what + " (DEM, scaled)'\n"
-      "set xlabel 'x [m] from the left end'\nset ylabel '" + gauge + " strain [%]'\nset grid\n" +
-      (uplift ? "set arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : slide ? "" : "set key below\n") +
-      (slide ? "set arrow from 0.5, graph 0 to 0.5, graph 1 nohead dt 2\nset arrow from 1.0, graph 0 to 1.0, graph 1 nohead dt 2\n" : "") +
+      "set xlabel 'x [m] from the left end'\nset ylabel '" + gauge + " strain [%]'\nset grid\n" + marks +
       "plot 'profile_25pct.csv' using 3:($" + column + "*100) with lines lw 2 title '25 %', "
       "'profile_50pct.csv' using 3:($" + column + "*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($" + column +
-      "*100) with lines lw 2 title '100 %'" +
-      (slide    ? std::string("\n")
-       : uplift ? std::string(", 'measured.csv' using 1:2 with points pt 7 ps 1.5 title 'paper 003, measured at S6 and S8 at the full movement'\n")
-                // the settlement's measured peaks come without positions: levels across the pipe, not points at its ends
-                : std::string(", 'measured.csv' using 1:($2 > 0 ? $2 : 1/0) with lines dt 2 lw 2 lc rgb 'dark-orange' title 'paper 003, measured peak tension', "
-                              "'measured.csv' using 1:($2 < 0 ? $2 : 1/0) with lines dt 2 lw 2 lc rgb 'dark-red' title 'paper 003, measured peak compression'\n"));
+      "*100) with lines lw 2 title '100 %'" + measured_curves;
   if (!io::run_gnuplot(o.out + "/geohazards.plt", plot)) std::printf("(no PNG: gnuplot is missing or failed on geohazards.plt, left for later)\n");
   std::printf("wall time %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   RunResult result{0, c.tension, c.compression, gauged_at(end, 0.75, slide), gauged_at(end, 1.05, slide)};
