@@ -22,7 +22,7 @@ if [ -z "${REUSE_RUNS:-}" ]; then  # REUSE_RUNS=1: only tabulate and plot an ear
   "$exe" "${scene[@]}" --slip 1e-4 --out "$out/packing" > "$out/packing.log" 2>&1  # builds and saves the packing
   {
     for every in 0 100 30 10 3 1; do run "every_$every" --beam-every "$every"; done
-    for fraction in 0.1 0.05; do run "dt_$fraction" --dt-fraction "$fraction" --beam-every 1; done
+    for fraction in 0.2 0.1 0.05; do run "dt_$fraction" --dt-fraction "$fraction" --beam-every 1; done
   } | tee "$out/runs.txt"
 fi
 # the finest run (smallest step, pipe every step) is the reference

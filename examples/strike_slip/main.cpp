@@ -6,7 +6,7 @@
 //
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE] [--seed 7]
-//               [--dt-fraction 0.2] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
+//               [--dt-fraction 0.4] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
 //               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--small-displacement] [--scale-springs] [--full]
 //
 // --scale-springs scales the springs and dashpots from the paper's 1 cm grains to --grain-d (kn, kt
@@ -73,7 +73,7 @@ using DepositionSoil = dem::Soil<Law, Rolling, integrate::LocalDamping<>, search
 
 struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
-  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.2;
+  double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.4;
   int beam_every = 0;
   unsigned packing_seed = 7;  ///< the random cloud's seed (an ensemble of packings: bench/diameter_sweep.sh)
   std::string packing, out = "out/strike_slip";
@@ -466,7 +466,7 @@ int main(int argc, char** argv) {
                      result.ratio, result.force_at_end, result.force_at_half);
         return 2;
       }
-      // the energy account closes: its error is the DEM's own (docs/dem.md), about 1 % at 0.2 of the limit
+      // the energy account closes: its error is the DEM's own (docs/dem.md), 0.94 % at the ctest's size at 0.4 or 0.2 of the limit
       if (result.energy_error > 0.02) {
         std::fprintf(stderr, "check failed: the energy balance is off by %.2f %% of the larger of work in and dissipated (needs < 2 %%)\n",
                      100.0 * result.energy_error);
