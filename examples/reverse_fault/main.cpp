@@ -102,7 +102,7 @@ dem::Packing build_packing(const Options& o) {
   auto soil = make_soil<DepositionSoil>(o);
   soil.law.normal_damping_nspm = soil.law.tangential_damping_nspm = 0.0;
   soil.integrator.coefficient = 0.7;
-  soil.time_step.recommended_fraction = 0.2;
+  soil.time_step.recommended_fraction = 0.4;
   const Vec3 lo = box_lo(o), hi = box_hi(o);
   const double cloud_fraction = 0.35, settled_fraction = 0.6;
   const Vec3 cloud_hi(hi.x(), hi.y(), lo.z() + o.height_m * settled_fraction / cloud_fraction);
