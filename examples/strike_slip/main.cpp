@@ -47,6 +47,7 @@
 #include <filesystem>
 #include <string>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include <pipedem/pipedem.hpp>
@@ -349,9 +350,13 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   std::printf("%-50s %12.3f %10s\n", "  R^2 of the line past 1/4 of the slip", r2, "linear");
   std::printf("(band at the reference resolution: tension over compression in [1.0, 1.5])\n");
   std::printf("%zu grains, %zu steps, %zu pair-list rebuilds\n", n, sim.soil.step_count(), sim.soil.rebuild_count());
+  // the title names the scene that ran (the default, --full or any other size), not a fixed label
+  std::ostringstream title;
+  title << "paper 001 (strike-slip): " << o.length_m * 100 << " x " << o.width_m * 100 << " cm box, " << o.height_m * 100
+        << " cm of " << o.grain_d_m * 1000 << " mm grains, " << n << " grains";
   const std::string plot =
-      "set terminal pngcairo size 1300,900\nset output 'strike_slip.png'\nset datafile separator ','\nset multiplot layout 2,2 title "
-      "'paper 001 (strike-slip, scaled)'\nset grid\n"
+      "set terminal pngcairo size 1300,900\nset output 'strike_slip.png'\nset datafile separator ','\nset multiplot layout 2,2 title '" +
+      title.str() + "'\nset grid\n"
       "set title 'fig. 5: particle force per node'\nset xlabel 'x [m]'\nset ylabel 'F_y [N]'\n"
       "plot for [p in '25 50 75 100'] 'pipe_loads_'.p.'.csv' using 3:5 with linespoints title p.' % of the slip'\n"
       "set title 'fig. 7: peak strains'\nset xlabel 'slip [mm]'\nset ylabel 'strain'\n"
