@@ -1056,8 +1056,10 @@ class Soil {
           const auto i = static_cast<Eigen::Index>(k);
           Vec3 f = particles.mass_kg[i] * gravity_mps2;
           Vec3 t = Vec3::Zero();
-          // the pairs with an earlier thread's particles lead the particle's entries (none for the first)
-          const std::uint32_t e1 = thread > 0 ? pp_.gather_offsets[k + 1] : 0;
+          // the pairs with an earlier thread's particles lead the particle's entries (none for the
+          // first thread, and none further than the list's largest index gap past the range's start)
+          const bool reaches_back = thread > 0 && k - first < pp_.largest_gap;
+          const std::uint32_t e1 = reaches_back ? pp_.gather_offsets[k + 1] : 0;
           for (std::uint32_t e = pp_.gather_offsets[k]; e < e1; ++e) {
             const std::uint32_t entry = pp_.gather_entries[e];
             if (lo(pp_.pairs[entry >> 1]) >= first) break;
