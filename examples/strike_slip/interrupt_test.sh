@@ -14,7 +14,10 @@ exe=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-scene=(--width 0.2 --height 0.14 --grain-d 0.02 --slip 0.01)
+# 2 cm of slip: the coupled run lasts about 6 s on a fast day here, so the first progress line
+# (after 2 s) comes well before its end (1 cm ended 0.9 s after it, and a fixed second's wait
+# after the line missed the run)
+scene=(--width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02)
 # SIGINT while the packing is poured: a clean exit with 130, the pour's checkpoint, no packing file
 "$exe" "${scene[@]}" --out "$work/pour" > "$work/pour.log" 2>&1 &
 pid=$!
@@ -50,8 +53,7 @@ for _ in $(seq 1 2400); do  # the packing is built first
   grep -q "elapsed" "$work/first.log" 2> /dev/null && break  # the coupled run's progress line
   sleep 0.05
 done
-sleep 1
-kill -INT "$pid"
+kill -INT "$pid" 2> /dev/null || { echo "the run ended before its first progress line could be answered: make the scene longer"; exit 1; }
 rc=0
 wait "$pid" || rc=$?
 tail -2 "$work/first.log"
