@@ -36,7 +36,8 @@
 // the same packing again at half the step with the pipe every step and prints the key numbers'
 // differences.
 //
-// --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm (about 400,000).
+// --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm: 350,649 kept at
+// the default seed, 57 minutes on 2 cores for the uplift (docs/geohazards.md).
 // --check (uplift) exits
 // non-zero unless the crown's peak tension, within 0.25 m of the fault on the rising side, exceeds
 // the peak compression by at least 10 % (paper 003: 1.12 % against 0.39 %).
@@ -222,9 +223,12 @@ RunResult run(const Options& o, const dem::Packing& packing, const G& fault, dou
                            : slide ? "landslide of the central 500 mm by " + mm + " across the pipe"
                                    : "settlement of the central 500 mm, " + o.hazard.substr(10) + " mm";
   const std::string column = slide ? "13" : "10";
+  // the title names the scene that ran (the default, --full or any other size), not a fixed label
+  char scene[96];
+  std::snprintf(scene, sizeof scene, "DEM, box %.2f m wide, grains %.0f-%.0f mm", o.width_m, 1e3 * o.d_min_m, 1e3 * o.d_max_m);
   const std::string plot =
       "set terminal pngcairo size 1100,600 noenhanced\nset output 'geohazards.png'\nset datafile separator ','\n"
-      "set title 'paper 003: " + gauge + " strain along the pipe, " + what + " (DEM, scaled)'\n"
+      "set title 'paper 003: " + gauge + " strain along the pipe, " + what + " (" + scene + ")'\n"
       "set xlabel 'x [m] from the left end'\nset ylabel '" + gauge + " strain [%]'\nset grid\n" + marks +
       "plot 'profile_25pct.csv' using 3:($" + column + "*100) with lines lw 2 title '25 %', "
       "'profile_50pct.csv' using 3:($" + column + "*100) with lines lw 2 title '50 %', 'profile_100pct.csv' using 3:($" + column +
