@@ -242,6 +242,7 @@ int main(int argc, char** argv) {
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--full") {
         o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
+        o.d_min_m = 0.02, o.d_max_m = 0.06;  // table 1's 2-6 cm
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
