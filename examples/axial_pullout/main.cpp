@@ -12,6 +12,7 @@
 //                 [--preparation expansion|deposition]
 //                 [--packing FILE] [--seed 4] [--dt-fraction 0.2] [--beam-every N] [--out out/axial_pullout]
 //                 [--threads N] [--check] [--check-error] [--held-pipe] [--pipe-rolling-moment 0] [--full] [--checkpoint-every S] [--resume CHECKPOINT]
+//                 [--dry-run]
 //
 // --checkpoint-every writes <out>/checkpoint.bin every S seconds of simulated time; SIGINT or
 // SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
@@ -33,6 +34,7 @@
 // at the peak, post-peak F'_A, the ASCE (1984) value, the back-calculated K, and the radial pressure
 // on the pipe before and at the peak. --check exits non-zero unless the peak F'_A exceeds the ASCE
 // value by at least 10 % (the paper's finding: K0 underestimates the normal stress in dense sand).
+// --dry-run prints the parameters, once checked, and stops before the pour.
 #include <cstdio>
 #include <algorithm>
 #include <array>
@@ -76,7 +78,7 @@ struct Options {
   int beam_every = 0;        ///< DEM steps per pipe step; 0: automatic
   unsigned packing_seed = 4; ///< the random cloud's seed (an ensemble of packings: bench/pullout_accuracy.sh)
   std::string packing, out = "out/axial_pullout", preparation = "expansion";
-  bool check = false, check_error = false;
+  bool check = false, check_error = false, dry_run = false;
   bool held_pipe = false;  ///< the pipe held still while the soil settles (not let down with its bedding)
   /// eta_r of the pipe's contacts (with the grains' beta_r, the lever the grain's radius); 0: the
   /// grains roll freely on the pipe. Paper 004 does not say what its facets did.
@@ -491,6 +493,7 @@ int main(int argc, char** argv) {
       else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
+      else if (key == "--dry-run") o.dry_run = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--held-pipe") o.held_pipe = true;
       else if (key == "--pipe-rolling-moment") o.pipe_rolling_moment = args.number();
@@ -501,7 +504,7 @@ int main(int argc, char** argv) {
       else
         throw input_error("option", key, "--length, --width, --bedding, --cover, --pull, --d-min, --d-max, --interface-friction, "
                                          "--porosity, --wall-friction, --rolling-moment, --fine-zone, --fine-scale, --preparation, --packing, --seed, --dt-fraction, --beam-every, --out, --threads, "
-                                         "--check, --check-error, --held-pipe, --pipe-rolling-moment, --full, --checkpoint-every, --resume");
+                                         "--check, --check-error, --held-pipe, --pipe-rolling-moment, --full, --dry-run, --checkpoint-every, --resume");
     }
     // the pipe moves +x by the pull: its trailing end must stay outside the slice
     if (!(o.pull_m > 0.0 && o.pull_m <= pipe_overhang_m)) throw input_error("--pull", o.pull_m, "(0, 0.2] m (the pipe reaches 0.2 m beyond each periodic face)");
@@ -534,6 +537,7 @@ int main(int argc, char** argv) {
       std::printf("  the pipe's contacts resist rolling: beta_r %.2f, eta_r %.2f (--pipe-rolling-moment)\n", beta_r, o.pipe_rolling_moment);
     if (o.fine_zone_m > 0.0)
       std::printf("  zone 1 (paper 004): grains of %.3g times the size within %.3f m of the pipe\n", o.fine_scale, o.fine_zone_m);
+    if (o.dry_run) return 0;
     o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 

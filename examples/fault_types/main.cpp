@@ -4,7 +4,7 @@
 //   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
 //               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
 //               [--beam-every 0] [--grain-d 0.04] [--seed 2] [--threads N] [--full] [--batch] [--check]
-//               [--check-error] [--checkpoint-every S] [--resume CHECKPOINT]
+//               [--check-error] [--checkpoint-every S] [--resume CHECKPOINT] [--dry-run]
 //
 // --scale shrinks the 14 x 1 x 1 m box (and the offset) by that factor along x and the width to
 // 0.5 m; the ground stays 1 m deep, grains 4 cm (--grain-d; --seed jitters their lattice another
@@ -22,6 +22,7 @@
 // the outputs so far (exit 128 + the signal); --resume continues one case from it with the same
 // options (the grains' start is the same every time; the checkpoint holds the observer's series,
 // peaks and frame list too: the outputs are those of a run never stopped, in this --out or another).
+// --dry-run prints the case's parameters (its grains placed, before they settle) and stops.
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
@@ -52,7 +53,7 @@ struct Options {
   double grain_d_m = 0.040;  ///< paper 002's 4 cm; other sizes for the grain-size sweep (bench/diameter_sweep.sh)
   unsigned seed = 2;         ///< the lattice's jitter (an ensemble of packings)
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
-  bool full = false, batch = false, check = false, check_error = false;
+  bool full = false, batch = false, check = false, check_error = false, dry_run = false;
   examples::CheckpointOptions checkpoints;
 };
 
@@ -135,6 +136,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
               o.fault.c_str(), o.full ? 1.0 : o.scale, length, width, n, 1000 * o.grain_d_m, pipe_d, pipe_z, o.burial_m, elements,
               o.offset_m, o.settle_s, sim.soil.dt_s(), sim.beam_every());
   std::fflush(stdout);
+  if (o.dry_run) return {};
   std::filesystem::create_directories(o.out);
   examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");
   const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(0.005 / sim.soil.dt_s()));
@@ -297,6 +299,7 @@ int main(int argc, char** argv) {
       else if (key == "--batch") o.batch = true;
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
+      else if (key == "--dry-run") o.dry_run = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--grain-d") o.grain_d_m = args.number();
@@ -305,7 +308,7 @@ int main(int argc, char** argv) {
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --dt-fraction, --beam-every, "
-                                         "--grain-d, --seed, --threads, --full, --batch, --check, --check-error, --checkpoint-every, --resume");
+                                         "--grain-d, --seed, --threads, --full, --batch, --check, --check-error, --dry-run, --checkpoint-every, --resume");
     }
     if (o.full) {
       o.scale = 1.0;
@@ -316,9 +319,10 @@ int main(int argc, char** argv) {
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     if (o.batch && !o.checkpoints.resume.empty())
       throw input_error("--resume", o.checkpoints.resume, "one case (--fault, --burial), not --batch: a batch case resumes on its own");
+    if (o.batch && o.dry_run) throw input_error("--dry-run", "with --batch", "one case (--fault, --burial)");
     if (!o.batch) {
       const auto r = run_case(o, o.fault, o.burial_m);
-      if (r.exit_code != 0) return r.exit_code;
+      if (r.exit_code != 0 || o.dry_run) return r.exit_code;
       if (o.check_error) {
         // the same scene at half the step with the pipe every step; the grains settle again at that
         // step, so the difference also holds the packing's scatter (docs/accuracy.md)

@@ -11,7 +11,7 @@
 //              [--d-max 0.018] [--uplift 0.1] [--speed 0.5]
 //              [--bond-strength 140000] [--dt-fraction 0.2] [--settle 0.2] [--bond-at S] [--hold S]
 //              [--deposition-friction 35] [--beam-every 0] [--packing FILE] [--seed 3]
-//              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full]
+//              [--out out/geohazards] [--threads N] [--check] [--check-error] [--full] [--dry-run]
 //              [--checkpoint-every S] [--resume CHECKPOINT] [--grain-modulus 5e7] [--rolling-moment 0.3]
 //   geohazards --triaxial [--confining 1000,2500,5000] [--sample-width 0.2] [--strain-rate 0.2]
 //              [--axial-strain 0.1] [--grain-modulus 5e7] [--rolling-moment 0.3] [the soil's options above]
@@ -38,6 +38,7 @@
 //
 // --full is the paper's box (1.5 x 0.5 x 0.5 m of soil) with grains of 0.8-1.2 cm: 350,649 kept at
 // the default seed, 57 minutes on 2 cores for the uplift (docs/geohazards.md).
+// --dry-run prints the parameters, once checked, and stops before the pour.
 // --check (uplift) exits
 // non-zero unless the crown's peak tension, within 0.25 m of the fault on the rising side, exceeds
 // the peak compression by at least 10 % (paper 003: 1.12 % against 0.39 %).
@@ -309,6 +310,7 @@ int main(int argc, char** argv) {
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
+      else if (key == "--dry-run") o.dry_run = true;
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--settle") o.settle_s = args.number(), o.settle_given = true;
       else if (key == "--bond-at") o.bond_at_s = args.number();
@@ -326,7 +328,7 @@ int main(int argc, char** argv) {
       else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--hazard, --width, --d-min, --d-max, --uplift, --speed, --bond-strength, --dt-fraction, "
-                                         "--settle, --bond-at, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --full, --checkpoint-every, --resume, --grain-modulus, --rolling-moment, --triaxial, --confining, --sample-width, "
+                                         "--settle, --bond-at, --hold, --deposition-friction, --beam-every, --packing, --seed, --out, --threads, --check, --check-error, --dry-run, --full, --checkpoint-every, --resume, --grain-modulus, --rolling-moment, --triaxial, --confining, --sample-width, "
                                          "--strain-rate, --axial-strain");
     }
     if (o.hazard != "uplift" && o.hazard != "settlement25" && o.hazard != "settlement50" && o.hazard != "landslide")
@@ -361,6 +363,7 @@ int main(int argc, char** argv) {
       check::in_range("--sample-width", o.sample_width_m, 5 * o.d_max_m, 2.0, "[5 d_max, 2] m");
       check::in_range("--strain-rate", o.strain_rate_ps, 1e-4, 10.0, "[1e-4, 10] /s");
       check::in_range("--axial-strain", o.axial_strain, 1e-3, 0.4, "[0.001, 0.4]");
+      if (o.dry_run) throw input_error("--dry-run", "with --triaxial", "a hazard's run (uplift, settlement or landslide)");
       return triaxial(o);
     }
     char movement[96];
@@ -375,6 +378,7 @@ int main(int argc, char** argv) {
                 o.hazard.c_str(), box_length, o.width_m, ground_height(o), 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_modulus_pa / 1e6, phi_micro, o.bond_strength_pa, pipe_d,
                 pipe_t, pipe_e / 1e9, pipe_z, ground_height(o) - pipe_z, movement);
     std::printf("%.2f s of settling before the ground moves (bonds at %.3g s), %.2f s after it stops\n", o.settle_s, o.bond_at_s, o.hold_s);
+    if (o.dry_run) return 0;
     o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 

@@ -39,6 +39,7 @@ struct Options {
   std::string packing, out = "out/geohazards", hazard = "uplift";
   examples::CheckpointOptions checkpoints;
   bool check = false, check_error = false;
+  bool dry_run = false;  ///< print the parameters, once checked, and stop before the pour
   double grain_modulus_pa = 5.0e7;  ///< Cundall-Strack E of the grains [Pa]
   double rolling_moment = 0.3;       ///< eta_r of Yade's rolling resistance, for the silty sand's phi (paper 004's dense sand: 1)
   /// --triaxial: the soil in drained triaxial compression instead of a hazard (triaxial.hpp)

@@ -6,7 +6,7 @@
 //                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
 //                 [--rolling 0.5] [--step-fraction 0.4] [--beam-every 0] [--packing FILE]
 //                 [--out out/reverse_fault] [--threads N] [--check] [--check-error] [--full]
-//                 [--checkpoint-every S] [--resume CHECKPOINT]
+//                 [--dry-run] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --checkpoint-every writes <out>/dip<dip>_checkpoint.bin every S seconds of simulated time; SIGINT
 // or SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
@@ -25,7 +25,7 @@
 // The packing is built once (random cloud, deposition under gravity, the pipe's volume emptied)
 // and saved as packing.txt; --packing reuses it. --check exits non-zero unless the 45 deg fault
 // gives a peak compressive strain at least 10 % above the 61 deg one and compression lies on the
-// foot wall.
+// foot wall. --dry-run prints these parameters, once checked, and stops before the pour.
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
@@ -62,7 +62,7 @@ struct Options {
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";
-  bool check = false, check_error = false;
+  bool check = false, check_error = false, dry_run = false;
   examples::CheckpointOptions checkpoints;
 };
 
@@ -78,6 +78,8 @@ Law paper_law() {
   return law;
 }
 constexpr double pipe_do = 0.1778, pipe_di = 0.1690, element_m = 0.12;
+/// Table 2's elements of 12 cm along the pipe (100 over the paper's 12 m), at least 4.
+int pipe_elements(double length_m) { return std::max(4, static_cast<int>(std::lround(length_m / element_m))); }
 // Rayleigh damping alpha 1.631 1/s, beta 0.1083e-3 s (the paper prints "0.1083 x 10^3", REFERENCES.md)
 constexpr double rayleigh_alpha = 1.631, rayleigh_beta = 0.1083e-3;
 
@@ -163,7 +165,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.6));
   const beam::BilinearSteel steel{};  // table 2: E 2e11, E_t 1.4e9, yield +-2.41e8 Pa; density 7850 kg/m^3
   const auto section = beam::AnnularSection::from_diameters(pipe_do, pipe_di);
-  const int elements = std::max(4, static_cast<int>(std::lround(o.length_m / element_m)));
+  const int elements = pipe_elements(o.length_m);
   auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(o.length_m, 0, pipe_z), elements, section, beam::LinearElastic{steel.young_modulus_pa, 0.3, steel.density_kgm3});
   PipeSetup<Pipe, Law, Rolling> setup{model, steel, beam::Newmark{0.5, 0.25, rayleigh_alpha, rayleigh_beta},
                                       {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
@@ -240,13 +242,14 @@ int main(int argc, char** argv) {
       else if (key == "--threads") args.threads();
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
+      else if (key == "--dry-run") o.dry_run = true;
       else if (key == "--full") {
         o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
         o.d_min_m = 0.02, o.d_max_m = 0.06;  // table 1's 2-6 cm
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
-                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --full, "
+                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --full, "
                                          "--checkpoint-every, --resume");
     }
     for (double d : o.dips)
@@ -263,10 +266,14 @@ int main(int argc, char** argv) {
     if (!(o.burial_m > 0.5 * pipe_do && o.burial_m < o.height_m - 0.5 * pipe_do - 2 * o.d_max_m))
       throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the pipe radius and two grains");
     std::filesystem::create_directories(o.out);
-    std::printf("reverse_fault (paper 000): ground %.2f x %.2f x %.2f m, grains %.0f-%.0f mm of %.0f kg/m^3, pipe %.4f/%.4f m at depth %.2f m,"
-                " hanging wall up the dip at 1 m/s to %.2f m\n",
-                o.length_m, o.width_m, o.height_m, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_density, pipe_do, pipe_di, o.burial_m,
-                o.offsets_m.back());
+    const Law law = paper_law();
+    std::printf("reverse_fault (paper 000): ground %.2f x %.2f x %.2f m, grains %.0f-%.0f mm of %.0f kg/m^3 (kn %.3g N/m, kt %.3g N/m, "
+                "cn %.3g N s/m, ct %.3g N s/m, mu %.2g), pipe %.4f/%.4f m in %d elements at depth %.2f m, hanging wall up the dip at 1 m/s "
+                "to %.2f m\n",
+                o.length_m, o.width_m, o.height_m, 1e3 * o.d_min_m, 1e3 * o.d_max_m, o.grain_density, law.normal_stiffness_npm,
+                law.tangential_stiffness_npm, law.normal_damping_nspm, law.tangential_damping_nspm, law.friction_coefficient, pipe_do, pipe_di,
+                pipe_elements(o.length_m), o.burial_m, o.offsets_m.back());
+    if (o.dry_run) return 0;
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
     std::map<double, std::map<double, Peaks>> result;
     for (double dip : o.dips) {

@@ -8,6 +8,9 @@
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE] [--seed 7]
 //               [--dt-fraction 0.4] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
 //               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--small-displacement] [--scale-springs] [--full]
+//               [--dry-run]
+//
+// --dry-run prints the parameters, once checked, and stops before the pour.
 //
 // --scale-springs scales the springs and dashpots from the paper's 1 cm grains to --grain-d (kn, kt
 // as d, cn, ct as d^2, k_r as d^3), so that the soil is the same continuum at any grain size
@@ -79,7 +82,7 @@ struct Options {
   unsigned packing_seed = 7;  ///< the random cloud's seed (an ensemble of packings: bench/diameter_sweep.sh)
   std::string packing, out = "out/strike_slip";
   examples::CheckpointOptions checkpoints;
-  bool check = false, check_error = false, energy = false;
+  bool check = false, check_error = false, energy = false, dry_run = false;
   bool small_displacement = false;  ///< the paper's linear pipe instead of the corotational one
   /// the springs and dashpots scaled from the paper's 1 cm grains to --grain-d, so that the soil is
   /// the same continuum at any grain size (spring_scale() says how); off: as printed
@@ -410,13 +413,14 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--energy") o.energy = true;
+      else if (key == "--dry-run") o.dry_run = true;
       else if (key == "--small-displacement") o.small_displacement = true;
       else if (key == "--scale-springs") o.scale_springs = true;
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --seed, "
                                          "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --small-displacement, "
-                                         "--scale-springs, --full");
+                                         "--scale-springs, --full, --dry-run");
     }
     check::positive("--slip", o.slip_m);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
@@ -429,11 +433,12 @@ int main(int argc, char** argv) {
     const Law law = paper_law(o);
     std::printf("strike_slip (paper 001): box %.2f x %.2f m (periodic along y), ground %.3f m of %.1f mm grains of %.0f kg/m^3, kn %.4g N/m, "
                 "kt %.4g N/m, cn %.4g, ct %.4g N s/m (%s), mu 0.5, k_r %.4g N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d %s elements "
-                "at z = %.3f m; slip %.0f mm at %.0f mm/s\n",
+                "at z = %.3f m; slip %.0f mm, each half at %.0f mm/s\n",
                 o.length_m, o.width_m, o.height_m, 1e3 * o.grain_d_m, grain_density, law.normal_stiffness_npm, law.tangential_stiffness_npm,
                 law.normal_damping_nspm, law.tangential_damping_nspm, o.scale_springs ? "scaled from 1 cm grains" : "as printed",
                 paper_rolling(o).rolling_stiffness_nm_per_rad, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
                 elements, o.small_displacement ? "small-displacement" : "corotational", pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
+    if (o.dry_run) return 0;
     o.checkpoints.check_packing(o.packing);
     const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
 
