@@ -48,27 +48,8 @@ struct ParticleSet {
     for (int k = 0; k < 3; ++k) check::finite("particle.position_m", position[k]);
     for (int k = 0; k < 3; ++k) check::finite("particle.velocity_mps", velocity[k]);
     const auto n = static_cast<Eigen::Index>(size());
-    auto grow3 = [n](Mat3X& a) { a.conservativeResize(3, n + 1); };
-    grow3(position_m);
-    grow3(velocity_mps);
-    grow3(spin_radps);
-    grow3(force_n);
-    grow3(torque_nm);
-    radius_m.conservativeResize(n + 1);
-    mass_kg.conservativeResize(n + 1);
-    inertia_kgm2.conservativeResize(n + 1);
-    position_m.col(n) = position;
-    velocity_mps.col(n) = velocity;
-    spin_radps.col(n).setZero();
-    force_n.col(n).setZero();
-    torque_nm.col(n).setZero();
-    radius_m[n] = radius;
-    mass_kg[n] = mass;
-    inertia_kgm2[n] = 0.4 * mass * radius * radius;
-    material.push_back(material_index);
-    const id_t new_id = next_id_++;
-    id.push_back(new_id);
-    return new_id;
+    resize_rows(n + 1);
+    return set_row(n, position, velocity, radius, mass, material_index);
   }
 
   /// \brief Append solid spheres of one density at once (one allocation, for packings of many
@@ -93,23 +74,10 @@ struct ParticleSet {
       check::positive("particle.mass_kg", masses_kg[k]);
       for (int c = 0; c < 3; ++c) check::finite("particle.position_m", positions[k][c]);
     }
-    const auto n0 = static_cast<Eigen::Index>(size()), n = n0 + static_cast<Eigen::Index>(positions.size());
-    for (Mat3X* a : {&position_m, &velocity_mps, &spin_radps, &force_n, &torque_nm}) a->conservativeResize(3, n);
-    for (VecX* a : {&radius_m, &mass_kg, &inertia_kgm2}) a->conservativeResize(n);
-    for (std::size_t k = 0; k < positions.size(); ++k) {
-      const auto i = n0 + static_cast<Eigen::Index>(k);
-      const double r = radii_m[k], m = masses_kg[k];
-      position_m.col(i) = positions[k];
-      velocity_mps.col(i).setZero();
-      spin_radps.col(i).setZero();
-      force_n.col(i).setZero();
-      torque_nm.col(i).setZero();
-      radius_m[i] = r;
-      mass_kg[i] = m;
-      inertia_kgm2[i] = 0.4 * m * r * r;
-      material.push_back(materials[k]);
-      id.push_back(next_id_++);
-    }
+    const auto n0 = static_cast<Eigen::Index>(size());
+    resize_rows(n0 + static_cast<Eigen::Index>(positions.size()));
+    for (std::size_t k = 0; k < positions.size(); ++k)
+      set_row(n0 + static_cast<Eigen::Index>(k), positions[k], Vec3::Zero(), radii_m[k], masses_kg[k], materials[k]);
   }
 
   /// \brief Remove the particles for which `remove(index)` is true, keeping the others' order and
@@ -198,6 +166,26 @@ struct ParticleSet {
   }
 
  private:
+  /// Sizes every per-particle array for n particles (the new rows not yet set).
+  void resize_rows(Eigen::Index n) {
+    for (Mat3X* a : {&position_m, &velocity_mps, &spin_radps, &force_n, &torque_nm}) a->conservativeResize(3, n);
+    for (VecX* a : {&radius_m, &mass_kg, &inertia_kgm2}) a->conservativeResize(n);
+  }
+  /// Sets row i, the last one or the next of the appended ones: no spin, force or torque, a solid
+  /// sphere's inertia, the next id (returned).
+  id_t set_row(Eigen::Index i, const Vec3& position, const Vec3& velocity, double radius, double mass, std::uint16_t material_index) {
+    position_m.col(i) = position;
+    velocity_mps.col(i) = velocity;
+    spin_radps.col(i).setZero();
+    force_n.col(i).setZero();
+    torque_nm.col(i).setZero();
+    radius_m[i] = radius;
+    mass_kg[i] = mass;
+    inertia_kgm2[i] = 0.4 * mass * radius * radius;
+    material.push_back(material_index);
+    id.push_back(next_id_++);
+    return id.back();
+  }
   id_t next_id_ = 0;
 };
 
