@@ -105,23 +105,17 @@ add_test(NAME settle_carries_no_beam_code
 # each example's --full is the paper's scene: its parameters, printed before the pour (--dry-run),
 # against the values of the papers' tables (docs/<example>.md lists them). Caught: reverse_fault's
 # --full kept the scaled 3-6 cm grains where paper 000's table 1 has 2-6 cm.
-add_test(NAME example_full_parameters_reverse_fault
-         COMMAND reverse_fault --full --dry-run --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/dry_run)
-set_tests_properties(example_full_parameters_reverse_fault PROPERTIES PASS_REGULAR_EXPRESSION
+function(full_parameters_test example regex)
+  add_test(NAME example_full_parameters_${example} COMMAND ${example} --full --dry-run --out ${CMAKE_CURRENT_BINARY_DIR}/${example}/dry_run)
+  set_tests_properties(example_full_parameters_${example} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+full_parameters_test(reverse_fault
   "ground 12\\.00 x 0\\.80 x 2\\.00 m, grains 20-60 mm of [0-9]+ kg/m\\^3 \\(kn 1\\.59e\\+06 N/m, kt 4\\.53e\\+05 N/m, cn 853 N s/m, ct 456 N s/m, mu 0\\.5\\), pipe 0\\.1778/0\\.1690 m in 100 elements at depth [0-9.]+ m, hanging wall up the dip at 1 m/s to 0\\.40 m")
-add_test(NAME example_full_parameters_strike_slip
-         COMMAND strike_slip --full --dry-run --out ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/dry_run)
-set_tests_properties(example_full_parameters_strike_slip PROPERTIES PASS_REGULAR_EXPRESSION
+full_parameters_test(strike_slip
   "box 0\\.80 x 0\\.30 m \\(periodic along y\\), ground 0\\.295 m of 10\\.0 mm grains of 2500 kg/m\\^3, kn 100 N/m, kt 30 N/m, cn 0\\.3, ct 0\\.17 N s/m \\(as printed\\), mu 0\\.5, k_r 30 N m/rad, alpha [0-9.]+; pipe D 0\\.050 m t [0-9.]+ m E [-+0-9.e]+ Pa, 16 corotational elements at z = [0-9.]+ m; slip [0-9]+ mm, each half at 50 mm/s")
-add_test(NAME example_full_parameters_fault_types
-         COMMAND fault_types --full --dry-run --out ${CMAKE_CURRENT_BINARY_DIR}/fault_types/dry_run)
-set_tests_properties(example_full_parameters_fault_types PROPERTIES PASS_REGULAR_EXPRESSION
+full_parameters_test(fault_types
   "reverse fault, scale 1\\.00\\): box 14\\.00 x 1\\.00 m, [0-9]+ grains of 40 mm, pipe D 0\\.125 m at z = 0\\.40 m \\(burial 0\\.60 m\\), [0-9]+ elements, offset 0\\.30 m at 0\\.5 m/s")
-add_test(NAME example_full_parameters_geohazards
-         COMMAND geohazards --full --dry-run --out ${CMAKE_CURRENT_BINARY_DIR}/geohazards/dry_run)
-set_tests_properties(example_full_parameters_geohazards PROPERTIES PASS_REGULAR_EXPRESSION
+full_parameters_test(geohazards
   "sandbox 1\\.50 x 0\\.50 m, 0\\.50 m of grains [0-9]+-[0-9]+ mm .* at z = 0\\.20 m \\(burial 0\\.30 m\\); the right block \\(x > 1\\.00 m\\) rises 100 mm")
-add_test(NAME example_full_parameters_axial_pullout
-         COMMAND axial_pullout --full --dry-run --out ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/dry_run)
-set_tests_properties(example_full_parameters_axial_pullout PROPERTIES PASS_REGULAR_EXPRESSION
+full_parameters_test(axial_pullout
   "pipe D 0\\.457 m t [0-9.]+ m pulled at 50 mm/s to 200 mm; grains [0-9]+-[0-9]+ mm, 2720 kg/m\\^3, E 150 MPa, K_T/K_N 0\\.7, phi 35 deg, beta_r 0\\.15, eta_r 1\\.0, damping 0\\.2")
