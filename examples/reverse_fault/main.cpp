@@ -20,7 +20,7 @@
 // the peak strains' differences (an estimate of the step's and the subcycling's error).
 //
 // --full is the paper's ground, 12 m x 0.8 m x 2 m of 2-6 cm grains (the particle count follows
-// from the porosity, about 0.3 M; the paper's 3.14 M do not fit), 100 elements of 12 cm, burial
+// from the porosity: 230,810 from the fixed cloud; the paper's 3.14 M do not fit), 100 elements of 12 cm, burial
 // 1.0 m (not given in the paper), offsets 0.2 and 0.4 m.
 // The packing is built once (random cloud, deposition under gravity, the pipe's volume emptied)
 // and saved as packing.txt; --packing reuses it. --check exits non-zero unless the 45 deg fault
