@@ -116,9 +116,9 @@ dem::Packing build_packing(const Options& o) {
               o.length_m, o.width_m, cloud_hi.z());
   examples::PourCheckpoints checkpoints(soil, o.checkpoints, examples::pour_checkpoint_path(o.out));
   auto report = examples::settle_progress(0.02);
-  // at most 2 s for the scaled 0.8 m of ground, longer in proportion for a deeper one: the paper's
+  // at most 2 s for the default 0.8 m of ground, longer in proportion for a deeper one: the paper's
   // 2 m (--full) had a kinetic energy ratio of 5.1e-2 at 1.81 s, the 0.8 m one 1.3e-4 at 2 s
-  const double max_time_s = 2.0 * std::max(1.0, o.height_m / 0.8);
+  const double max_time_s = 2.0 * std::max(1.0, o.height_m / Options{}.height_m);
   const auto r = dem::settle(soil, {.max_time_s = max_time_s, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
                              [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
   checkpoints.save_if_stopped(r, "while the packing was built");

@@ -432,10 +432,10 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(o.out);
     const Law law = paper_law(o);
     std::printf("strike_slip (paper 001): box %.2f x %.2f m (periodic along y), ground %.3f m of %.1f mm grains of %.0f kg/m^3, kn %.4g N/m, "
-                "kt %.4g N/m, cn %.4g, ct %.4g N s/m (%s), mu 0.5, k_r %.4g N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d %s elements "
+                "kt %.4g N/m, cn %.4g, ct %.4g N s/m (%s), mu %.2g, k_r %.4g N m/rad, alpha %.2f; pipe D %.3f m t %.3f m E %.3g Pa, %d %s elements "
                 "at z = %.3f m; slip %.0f mm, each half at %.0f mm/s\n",
                 o.length_m, o.width_m, o.height_m, 1e3 * o.grain_d_m, grain_density, law.normal_stiffness_npm, law.tangential_stiffness_npm,
-                law.normal_damping_nspm, law.tangential_damping_nspm, o.scale_springs ? "scaled from 1 cm grains" : "as printed",
+                law.normal_damping_nspm, law.tangential_damping_nspm, o.scale_springs ? "scaled from 1 cm grains" : "as printed", law.friction_coefficient,
                 paper_rolling(o).rolling_stiffness_nm_per_rad, o.rolling_alpha, pipe_d, pipe_t, o.pipe_modulus_pa,
                 elements, o.small_displacement ? "small-displacement" : "corotational", pipe_z(o), 1e3 * o.slip_m, 1e3 * slip_rate);
     if (o.dry_run) return 0;
