@@ -37,6 +37,11 @@ add_test(NAME example_reverse_fault_resume
                  dip61_series.csv,profile_dip61_offset50mm.csv,dip61.pvd,dip61_pipe.pvd
                  --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --dip 61 --checkpoint-every 0.02)
 
+# the full scale's workflow: one process a dip into one --out, then --report from their profiles
+add_test(NAME example_reverse_fault_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reverse_fault/report_test.sh $<TARGET_FILE:reverse_fault>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/report_test --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05)
+
 add_executable(axial_pullout axial_pullout/main.cpp)
 target_link_libraries(axial_pullout PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(axial_pullout PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout)

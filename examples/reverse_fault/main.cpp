@@ -6,7 +6,7 @@
 //                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
 //                 [--rolling 0.5] [--step-fraction 0.4] [--beam-every 0] [--packing FILE]
 //                 [--out out/reverse_fault] [--threads N] [--check] [--check-error] [--full]
-//                 [--dry-run] [--checkpoint-every S] [--resume CHECKPOINT]
+//                 [--dry-run] [--report] [--checkpoint-every S] [--resume CHECKPOINT]
 //
 // --checkpoint-every writes <out>/dip<dip>_checkpoint.bin every S seconds of simulated time; SIGINT
 // or SIGTERM stops the run at the end of a step with that checkpoint and the outputs so far (exit
@@ -26,11 +26,17 @@
 // and saved as packing.txt; --packing reuses it. --check exits non-zero unless the 45 deg fault
 // gives a peak compressive strain at least 10 % above the 61 deg one and compression lies on the
 // foot wall. --dry-run prints these parameters, once checked, and stops before the pour.
+//
+// --report runs nothing: it reads the profiles that earlier runs of these dips wrote into --out
+// (profile_dip<dip>_offset<mm>mm.csv) and prints the key numbers, the 45 / 61 ratio, --check's
+// verdict and the plot from them, as a run of both dips would. At full scale a dip takes hours, so
+// each can run as a process of its own (or on another machine) into one --out, then --report.
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -62,7 +68,7 @@ struct Options {
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";
-  bool check = false, check_error = false, dry_run = false;
+  bool check = false, check_error = false, dry_run = false, report = false;
   examples::CheckpointOptions checkpoints;
 };
 
@@ -140,14 +146,45 @@ dem::Packing build_packing(const Options& o) {
 
 struct Peaks {
   double compression = 0, compression_x = 0, tension = 0, tension_x = 0;
+  void add(double x_m, double strain) {
+    if (strain < compression) compression = strain, compression_x = x_m;
+    if (strain > tension) tension = strain, tension_x = x_m;
+  }
 };
+/// The peak crown and invert strains along the pipe, and where they are.
 Peaks strain_peaks(const Pipe& pipe) {
   Peaks p;
-  for (const auto& q : beam::pipe_profile(pipe))
-    for (double e : {q.crown_strain, q.invert_strain}) {
-      if (e < p.compression) p = {e, q.x_m, p.tension, p.tension_x};
-      if (e > p.tension) p = {p.compression, p.compression_x, e, q.x_m};
-    }
+  for (const auto& q : beam::pipe_profile(pipe)) p.add(q.x_m, q.crown_strain), p.add(q.x_m, q.invert_strain);
+  return p;
+}
+
+std::string profile_path(const Options& o, double dip, double offset_m) {
+  return o.out + "/profile_dip" + std::to_string(static_cast<int>(dip)) + "_offset" +
+         std::to_string(std::lround(1000 * offset_m)) + "mm.csv";
+}
+
+/// strain_peaks of a profile that an earlier run wrote (beam::write_pipe_profile's columns), for --report.
+Peaks profile_peaks(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw input_error("--report", path, "a profile that a run of this dip wrote at this offset into --out");
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    if (at == names.end()) throw input_error("--report", path, "a profile with the columns x_m, crown_strain and invert_strain");
+    return static_cast<std::size_t>(at - names.begin());
+  };
+  const std::size_t x = column("x_m"), crown = column("crown_strain"), invert = column("invert_strain");
+  Peaks p;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    if (row.size() != names.size()) throw input_error("--report", path, "rows as long as the header");
+    p.add(row[x], row[crown]), p.add(row[x], row[invert]);
+  }
   return p;
 }
 
@@ -195,9 +232,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
     for (std::size_t next = reached.size();
          next < o.offsets_m.size() && s.ground_amount_m() >= o.offsets_m[next] - 2.0 * s.soil.dt_s() * fault.offset.velocity_mps; ++next) {
       reached.push_back(p);
-      std::ostringstream name;
-      name << o.out << "/profile_" << tag << "_offset" << static_cast<int>(std::lround(1000 * o.offsets_m[next])) << "mm.csv";
-      beam::write_pipe_profile(name.str(), s.pipe());
+      beam::write_pipe_profile(profile_path(o, dip, o.offsets_m[next]), s.pipe());
     }
     checkpoints.observe(s);
   };
@@ -246,19 +281,22 @@ int main(int argc, char** argv) {
       else if (key == "--check") o.check = true;
       else if (key == "--check-error") o.check_error = true;
       else if (key == "--dry-run") o.dry_run = true;
+      else if (key == "--report") o.report = true;
       else if (key == "--full") {
         o.length_m = 12.0, o.width_m = 0.8, o.height_m = 2.0, o.burial_m = 1.0, o.offsets_m = {0.2, 0.4};
         o.d_min_m = 0.02, o.d_max_m = 0.06;  // table 1's 2-6 cm
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
-                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --full, "
+                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --report, --full, "
                                          "--checkpoint-every, --resume");
     }
     for (double d : o.dips)
       if (!(d > 0.0 && d <= 90.0)) throw input_error("--dip", d, "(0, 90] deg");
     if (o.offsets_m.empty()) throw input_error("--offsets", "empty", "a list of offsets in m");
     o.checkpoints.check_packing(o.packing);
+    if (o.report && (o.check_error || !o.checkpoints.resume.empty()))
+      throw input_error("--report", o.check_error ? "with --check-error" : "with --resume", "alone: it runs nothing, it reads the profiles in --out");
     if (!o.checkpoints.resume.empty() && !o.checkpoints.resumes_pour() && o.dips.size() != 1)
       throw input_error("--resume", o.checkpoints.resume, "one dip (--dip 61 or --dip 45): a checkpoint is of one dip's run");
     if (!o.checkpoints.resume.empty() && !o.checkpoints.resumes_pour() && o.check_error)
@@ -277,12 +315,19 @@ int main(int argc, char** argv) {
                 law.tangential_stiffness_npm, law.normal_damping_nspm, law.tangential_damping_nspm, law.friction_coefficient, pipe_do, pipe_di,
                 pipe_elements(o.length_m), o.burial_m, o.offsets_m.back());
     if (o.dry_run) return 0;
-    const dem::Packing packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
     std::map<double, std::map<double, Peaks>> result;
-    for (double dip : o.dips) {
-      auto r = run_dip(o, packing, dip);
-      if (r.exit_code != 0) return r.exit_code;
-      result[dip] = std::move(r.by_offset);
+    dem::Packing packing;
+    if (o.report) {
+      std::printf("the key numbers of earlier runs, from their profiles in %s\n", o.out.c_str());
+      for (double dip : o.dips)
+        for (double off : o.offsets_m) result[dip][off] = profile_peaks(profile_path(o, dip, off));
+    } else {
+      packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
+      for (double dip : o.dips) {
+        auto r = run_dip(o, packing, dip);
+        if (r.exit_code != 0) return r.exit_code;
+        result[dip] = std::move(r.by_offset);
+      }
     }
 
     std::printf("\n%-6s %-9s %14s %10s %12s %10s\n", "dip", "offset m", "compression", "at x m", "tension", "at x m");
