@@ -151,6 +151,43 @@ TEST_CASE("1, 2 and 3 threads give the same bits over 1000 steps of 2e4 particle
   }
 }
 
+TEST_CASE("two threads' ranges share the touching pairs, not the particles") {
+  // A block of grains in contact (spacing 1.98 r: each owns up to three touching pairs) under as
+  // many grains apart (spacing 3 r). In cell order (z slowest) the block takes the first half of
+  // the indices, so equal particle counts would give the first thread every touching pair.
+  omp_set_num_threads(2);
+  Frictional<search::VerletCells> soil;
+  configure(soil);
+  const double r = 2e-3;
+  const int n = 16;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) soil.particles.add(Vec3((i + 0.5) * 1.98 * r, (j + 0.5) * 1.98 * r, (k + 0.5) * 1.98 * r), r, 2500.0);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) soil.particles.add(Vec3((i + 0.5) * 3 * r, (j + 0.5) * 3 * r, (n + 1.0) * 1.98 * r + (k + 0.5) * 3 * r), r, 2500.0);
+  soil.run(1);
+  omp_set_num_threads(omp_get_num_procs());
+  const auto& ranges = soil.thread_ranges();
+  REQUIRE(ranges.size() == 3);
+  CHECK(ranges.back() == soil.particles.size());
+  // brute force: the touching pairs by the range of their smaller index
+  std::size_t in_range[2] = {0, 0}, below_half = 0;
+  const index_t count = soil.particles.size();
+  for (index_t i = 0; i < count; ++i)
+    for (index_t j = i + 1; j < count; ++j) {
+      const double rs = soil.particles.radius_m[i] + soil.particles.radius_m[j];
+      if ((soil.particles.position_m.col(i) - soil.particles.position_m.col(j)).squaredNorm() >= rs * rs) continue;
+      ++in_range[i >= ranges[1]];
+      below_half += i < count / 2;
+    }
+  const std::size_t touching = in_range[0] + in_range[1];
+  CHECK(touching == static_cast<std::size_t>(3 * n * n * (n - 1)));  // the block's: n^2 (n - 1) along each axis
+  CHECK(below_half == touching);                                      // an equal split's first range: all of them
+  const double mean = 0.5 * static_cast<double>(touching);
+  CHECK(std::abs(static_cast<double>(in_range[0]) - mean) < 0.15 * mean);
+}
+
 template <class F>
 std::string message_of(F&& f) {
   try {

@@ -381,6 +381,9 @@ class Soil {
   std::size_t step_count() const { return steps_; }
   std::size_t rebuild_count() const { return rebuilds_; }
   int threads_used() const { return threads_used_; }
+  /// The force pass's particle ranges at the last rebuild: thread t owns [r[t], r[t + 1]) and the
+  /// pairs whose smaller index is in it; about equal work each (balance_thread_ranges).
+  const std::vector<index_t>& thread_ranges() const { return range_starts_; }
   double dt_s() const { return time_step.time_step_s; }
   /// The set-up estimate of the stable step [s] (assumed contacts).
   double setup_time_step_limit_s() const { return setup_limit_s_; }
@@ -406,6 +409,7 @@ class Soil {
     // the wall loads of the last force evaluation, which wall_load_n reads before the next step (a
     // servo piston's force): a resumed run must read what the stopped one would have
     if (keep_wall_loads || tracks_energy) ar(wall_force_);
+    balance_thread_ranges();  // for the lists read (not kept: they follow from them)
   }
   const contact_list_type& wall_contacts() const { return wp_; }
 
@@ -645,6 +649,7 @@ class Soil {
 #pragma omp single
     threads_used_ = omp_get_num_threads();
 #endif
+    balance_thread_ranges();
     if (time_step.recheck_at_rebuild && !time_step.force && steps_ > 0) {
       index_t worst = 0;
       const double limit = current_time_step_limit_s(&worst);
@@ -654,6 +659,46 @@ class Soil {
           << " s of its current contacts";
         throw instability_error(steps_, time_s_, "particle id " + std::to_string(particles.id[worst]), s.str());
       }
+    }
+  }
+
+  /// \brief The force pass's particle ranges, one a thread, of about equal work as the fresh lists
+  /// count it: a particle, each pair it owns (its smaller index), more for those that touch now,
+  /// and its wall pairs. A bed under gravity, or one that a fault throws up, has its contacts where
+  /// its particles are dense, and in cell order (z slowest) equal particle counts gave one thread 7.7
+  /// times the touching pairs of the other (paper 000's full scale, 52 ms after the fault set off).
+  /// Which thread computes a pair changes no bit (compute_forces), so neither does this.
+  void balance_thread_ranges() {
+    const auto n = static_cast<std::size_t>(particles.size());
+    std::size_t threads = 1;
+#if defined(_OPENMP)
+    threads = static_cast<std::size_t>(omp_get_max_threads());  // what the force pass's region will have
+#endif
+    range_starts_.assign(threads + 1, static_cast<index_t>(n));
+    range_starts_[0] = 0;
+    if (threads < 2 || n == 0) return;
+    // relative costs, from the settle bench's profile: a touching pair's kernel about four times a
+    // particle's passes, a candidate's test one
+    constexpr double particle_cost = 1.0, candidate_cost = 0.5, touching_cost = 4.0, wall_pair_cost = 2.0;
+    work_.assign(n, particle_cost);
+    for (std::size_t q = 0; q < pp_.size(); ++q) {
+      const auto [i, j] = pp_.pairs[q];
+      Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
+      if constexpr (has_periodic) periodic.minimum_image(d);
+      const double rs = particles.radius_m[i] + particles.radius_m[j];
+      bool touches = d.squaredNorm() < rs * rs;
+      if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
+      work_[std::min(i, j)] += candidate_cost + (touches ? touching_cost : 0.0);
+    }
+    for (std::size_t q = 0; q < wp_.size(); ++q) work_[wp_.pairs[q].i] += wall_pair_cost;
+    double total = 0.0;
+    for (double w : work_) total += w;
+    double sum = 0.0;
+    std::size_t t = 1;
+    for (std::size_t k = 0; k < n && t < threads; ++k) {
+      sum += work_[k];
+      while (t < threads && sum >= total * static_cast<double>(t) / static_cast<double>(threads))
+        range_starts_[t++] = static_cast<index_t>(k + 1);
     }
   }
 
@@ -1031,7 +1076,12 @@ class Soil {
         thread = omp_get_thread_num();
         threads = omp_get_num_threads();
 #endif
-        const auto range_start = [&](int t) { return static_cast<index_t>(n * t / threads); };
+        // the ranges of the last rebuild (balance_thread_ranges), or equal counts for another thread count
+        const bool balanced = range_starts_.size() == static_cast<std::size_t>(threads) + 1 &&
+                              range_starts_.back() == static_cast<index_t>(n);
+        const auto range_start = [&](int t) {
+          return balanced ? range_starts_[static_cast<std::size_t>(t)] : static_cast<index_t>(n * t / threads);
+        };
         const index_t first = range_start(thread), last = range_start(thread + 1);
         const auto lo = [](const contact::IndexPair& p) { return std::min(p.i, p.j); };
         const std::size_t q0 = first_pair(pp_, first, lo), q1 = first_pair(pp_, last, lo);
@@ -1295,6 +1345,8 @@ class Soil {
   double setup_limit_s_ = 0.0;
   double wall_travel_m_ = 0.0;
   int threads_used_ = 1;
+  std::vector<index_t> range_starts_;  ///< the force pass's ranges: thread t owns [range_starts_[t], range_starts_[t + 1])
+  std::vector<double> work_;           ///< balance_thread_ranges' work per particle
   VecX inv_mass_;
   Mat3X reference_;
   std::vector<Vec3> wall_reference_;
