@@ -245,6 +245,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   }
   checkpoints.close();  // the end's observation: not replayed by a resumed run
   observe(sim);
+  std::printf("\ndip %.0f deg: %zu steps, %zu pair-list rebuilds\n", dip, sim.soil.step_count(), sim.soil.rebuild_count());
   series.write();
   frames.last(sim);
   for (std::size_t k = 0; k < reached.size(); ++k) out[o.offsets_m[k]] = reached[k];
