@@ -4,7 +4,7 @@
 //
 //   reverse_fault [--dip 61|45|both] [--length 2.4] [--width 0.5] [--height 0.8] [--burial 0.4]
 //                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
-//                 [--rolling 0.5] [--step-fraction 0.4] [--beam-every 0] [--packing FILE]
+//                 [--rolling 0.5] [--step-fraction 0.4] [--settle 0.05] [--beam-every 0] [--packing FILE]
 //                 [--out out/reverse_fault] [--threads N] [--check] [--check-error] [--full]
 //                 [--dry-run] [--report] [--checkpoint-every S] [--resume CHECKPOINT]
 //
@@ -66,6 +66,7 @@ struct Options {
   std::vector<double> dips{61.0, 45.0}, offsets_m{0.1, 0.2};
   double length_m = 2.4, width_m = 0.5, height_m = 0.8, burial_m = 0.4;
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
+  double settle_s = 0.05;  ///< the ground still, the pipe in place, before the fault sets off [s]
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";
   bool check = false, check_error = false, dry_run = false, report = false;
@@ -198,7 +199,7 @@ struct DipResult {
 DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
-  const double pipe_z = o.height_m - o.burial_m, settle_s = 0.05;
+  const double pipe_z = o.height_m - o.burial_m, settle_s = o.settle_s;
   const double x_f = 0.5 * o.length_m;
   const ground::DipSlip fault{x_f, pipe_z, dip, ground::Sense::reverse, ground::Ramp{1.0, o.offsets_m.back(), settle_s}};
   Sim sim(soil);
@@ -275,6 +276,7 @@ int main(int argc, char** argv) {
       else if (key == "--grain-density") o.grain_density = args.number();
       else if (key == "--rolling") o.rolling = args.number();
       else if (key == "--step-fraction") o.step_fraction = args.number();
+      else if (key == "--settle") o.settle_s = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--out") o.out = args.value();
@@ -289,7 +291,7 @@ int main(int argc, char** argv) {
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
-                                         "--rolling, --step-fraction, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --report, --full, "
+                                         "--rolling, --step-fraction, --settle, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --report, --full, "
                                          "--checkpoint-every, --resume");
     }
     for (double d : o.dips)
@@ -305,6 +307,7 @@ int main(int argc, char** argv) {
     std::sort(o.offsets_m.begin(), o.offsets_m.end());
     check::in_range("--step-fraction", o.step_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::positive("--offsets", o.offsets_m.front());
+    check::non_negative("--settle", o.settle_s);
     if (!(o.burial_m > 0.5 * pipe_do && o.burial_m < o.height_m - 0.5 * pipe_do - 2 * o.d_max_m))
       throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the pipe radius and two grains");
     std::filesystem::create_directories(o.out);
