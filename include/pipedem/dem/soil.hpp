@@ -409,7 +409,7 @@ class Soil {
     // the wall loads of the last force evaluation, which wall_load_n reads before the next step (a
     // servo piston's force): a resumed run must read what the stopped one would have
     if (keep_wall_loads || tracks_energy) ar(wall_force_);
-    balance_thread_ranges();  // for the lists read (not kept: they follow from them)
+    balance_thread_ranges();  // for the lists read (not stored: they follow from them; writing, the same again)
   }
   const contact_list_type& wall_contacts() const { return wp_; }
 
@@ -664,9 +664,9 @@ class Soil {
 
   /// \brief The force pass's particle ranges, one a thread, of about equal work as the fresh lists
   /// count it: a particle, each pair it owns (its smaller index), more for those that touch now,
-  /// and its wall pairs. A bed under gravity, or one that a fault throws up, has its contacts where
-  /// its particles are dense, and in cell order (z slowest) equal particle counts gave one thread 7.7
-  /// times the touching pairs of the other (paper 000's full scale, 52 ms after the fault set off).
+  /// and its wall pairs. A bed's contacts need not be spread evenly through it, and in cell order
+  /// (z slowest) equal particle counts gave one thread 7.7 times the touching pairs of the other
+  /// (paper 000's full scale at 52 ms, its top metre falling onto the pipe: docs/reverse_fault.md).
   /// Which thread computes a pair changes no bit (compute_forces), so neither does this.
   void balance_thread_ranges() {
     const auto n = static_cast<std::size_t>(particles.size());
