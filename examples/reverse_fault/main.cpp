@@ -354,9 +354,9 @@ int main(int argc, char** argv) {
          << "set xlabel 'x [m] (fault at " << 0.5 * o.length_m << " m; foot wall left)'\nset ylabel 'crown strain'\nset grid\nplot ";
     bool first = true;
     for (double dip : o.dips) {
-      plot << (first ? "" : ", ") << "'profile_dip" << static_cast<int>(dip) << "_offset"
-           << static_cast<int>(std::lround(1000 * o.offsets_m.back())) << "mm.csv' using 3:10 with lines lw 2 title 'dip "
-           << dip << " deg'";
+      // gnuplot runs in --out: the profile's file name alone
+      plot << (first ? "" : ", ") << "'" << std::filesystem::path(profile_path(o, dip, o.offsets_m.back())).filename().string()
+           << "' using 3:10 with lines lw 2 title 'dip " << dip << " deg'";
       first = false;
     }
     plot << "\n";

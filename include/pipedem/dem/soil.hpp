@@ -682,13 +682,10 @@ class Soil {
     constexpr double particle_cost = 1.0, candidate_cost = 0.5, touching_cost = 4.0, wall_pair_cost = 2.0;
     work_.assign(n, particle_cost);
     for (std::size_t q = 0; q < pp_.size(); ++q) {
-      const auto [i, j] = pp_.pairs[q];
-      Vec3 d = particles.position_m.col(i) - particles.position_m.col(j);
-      if constexpr (has_periodic) periodic.minimum_image(d);
-      const double rs = particles.radius_m[i] + particles.radius_m[j];
-      bool touches = d.squaredNorm() < rs * rs;
+      const auto& p = pp_.pairs[q];
+      bool touches = overlap_of(p) > 0.0;
       if constexpr (has_cohesion) touches = touches || pp_.history[q].bond.bonded;
-      work_[std::min(i, j)] += candidate_cost + (touches ? touching_cost : 0.0);
+      work_[std::min(p.i, p.j)] += candidate_cost + (touches ? touching_cost : 0.0);
     }
     for (std::size_t q = 0; q < wp_.size(); ++q) work_[wp_.pairs[q].i] += wall_pair_cost;
     double total = 0.0;
