@@ -154,6 +154,28 @@ class Simulator {
   /// The soil's box, against which the pipe is checked (set_ground sets it too).
   void set_soil_box(const Vec3& lo_m, const Vec3& hi_m) { box_ = {lo_m, hi_m}; }
 
+  /// Whether the ground movement has a start time that start_ground_at() can move (a ramp's or a
+  /// settlement's start_s).
+  static constexpr bool ground_has_start = requires(Ground g) { g.offset.start_s; } || requires(Ground g) { g.movement.start_s; } ||
+                                           requires(Ground g) { g.pull.start_s; } || requires(Ground g) { g.start_s; };
+  /// \brief Moves the ground movement's start to `start_s` [s]: a scene lies still, its soil
+  /// bedding in around the pipe, until it is at rest (dem::settle with this simulator's step), and
+  /// then lets the ground go. Allowed while the ground has not started (its start still ahead, or
+  /// now), to a time no earlier than now; the pipe ends' prescribed motion follows. Checkpoints keep
+  /// the start.
+  void start_ground_at(double start_s)
+    requires(has_ground && ground_has_start)
+  {
+    const double now = time_s();
+    if (!(ground_start_s() >= now))
+      throw input_error("ground start_s (to move)", ground_start_s(), ">= the present time " + std::to_string(now) + " s: the ground has already started");
+    check::finite("ground start_s", start_s);
+    if (!(start_s >= now)) throw input_error("ground start_s", start_s, ">= the present time " + std::to_string(now) + " s");
+    ground_start_s() = start_s;
+    ground_.validate();
+    if (prepared_) follow_ground_at_pipe_ends();
+  }
+
   /// Validate and build everything (called by the first step).
   void prepare() {
     ground_.validate();
@@ -302,7 +324,7 @@ class Simulator {
   /// appends what else the run needs to go on as it would have (an observer's peaks, its series so
   /// far), read back by the same callable given to load_checkpoint. `kind` is the file's first line
   /// (a program that checkpoints more than one phase can name each).
-  static constexpr const char* checkpoint_kind = "pipedem-checkpoint 1";
+  static constexpr const char* checkpoint_kind = "pipedem-checkpoint 2";  // 2: the ground's start
   template <class Extra>
   void save_checkpoint(const std::filesystem::path& path, Extra&& extra, const std::string& kind = checkpoint_kind) const {
     if (!prepared_) throw input_error("checkpoint", path.string(), "a prepared simulator (call prepare() or step() first)");
@@ -325,6 +347,7 @@ class Simulator {
       state(r);
       extra(r);
     });
+    follow_ground_at_pipe_ends();  // the start read may differ from the scene's as built
   }
   void load_checkpoint(const std::filesystem::path& path) {
     load_checkpoint(path, [](io::StateReader&) {});
@@ -338,6 +361,19 @@ class Simulator {
     ar(soil, beam_every_, since_beam_, pipe_limit_s_, node_load_, load_sum_, weight_, reference_, soil_rebuilds_, start_displacement_,
        contacts_initial_j_, contact_work_);
     if constexpr (has_pipe) ar(*pipe_, contacts_, state_);
+    if constexpr (ground_has_start) ar(ground_start_s());
+  }
+
+  double& ground_start_s() {
+    if constexpr (requires { ground_.offset.start_s; }) return ground_.offset.start_s;
+    else if constexpr (requires { ground_.movement.start_s; }) return ground_.movement.start_s;
+    else if constexpr (requires { ground_.pull.start_s; }) return ground_.pull.start_s;
+    else return ground_.start_s;
+  }
+  double ground_start_s() const { return const_cast<Simulator*>(this)->ground_start_s(); }
+  /// The pipe ends' prescribed motion from the ground as it now is (its start may have moved).
+  void follow_ground_at_pipe_ends() {
+    if constexpr (has_pipe && ground_has_start) pipe_->set_prescribed_histories(hold_pipe_ends(setup_->model, ground_, setup_->ends).prescribed);
   }
 
   void prepare_pipe() {

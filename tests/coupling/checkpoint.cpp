@@ -21,7 +21,7 @@ constexpr double r = 0.005, lx = 0.2, ly = 0.08, lz = 0.08, pipe_d = 0.02;
 /// Grains on a jittered lattice just touching each other (dense from the first step), none inside
 /// the pipe; a strike-slip fault at mid-length shears them at 0.5 m/s; a thin steel-like pipe with a
 /// low yield stress (it yields within a few hundred steps) lies across the fault with fixed ends.
-Sim scene() {
+Sim scene(double ground_start_s = 0.0) {
   Soil soil;
   soil.law = {.normal_stiffness_npm = 1e4, .tangential_stiffness_npm = 5e3, .normal_damping_nspm = 0.05, .friction_coefficient = 0.3};
   soil.rolling = {.rolling_stiffness_nm_per_rad = 1e-3, .coefficient = 0.1};
@@ -38,7 +38,7 @@ Sim scene() {
         soil.particles.add(x, r, 2500);
       }
   Sim sim(soil);
-  sim.set_ground(ground::StrikeSlip{0.5 * lx, 90.0, ground::Ramp{0.5, 0.02, 0.0}, ground::MovingBlock::both}, Vec3(0, -0.5 * ly, 0),
+  sim.set_ground(ground::StrikeSlip{0.5 * lx, 90.0, ground::Ramp{0.5, 0.02, ground_start_s}, ground::MovingBlock::both}, Vec3(0, -0.5 * ly, 0),
                  Vec3(lx, 0.5 * ly, lz + 0.02), 0b011111);
   const beam::BilinearSteel steel{.young_modulus_pa = 2e9, .tangent_modulus_pa = 2e7, .yield_tension_pa = 2e6, .yield_compression_pa = -2e6,
                                   .density_kgm3 = 2000};
@@ -104,12 +104,43 @@ TEST_CASE("a checkpoint between two rebuilds restarts a sheared scene with a pla
   std::filesystem::remove(path);
 }
 
+TEST_CASE("a ground started during the run, by start_ground_at, moves as one built with that start, also after a checkpoint") {
+  const double dt = scene().soil.dt_s();
+  const double start = 200.5 * dt;  // between two steps
+  const std::size_t decided = 150, saved = 250, total = 700;
+  auto built = scene(start);  // the independent route: the start given at construction
+  for (std::size_t k = 0; k < total; ++k) built.step();
+  CHECK(built.ground_amount_m() > 0.004);
+
+  auto late = scene(1.0);  // the ground still until a start is chosen
+  for (std::size_t k = 0; k < decided; ++k) late.step();
+  CHECK(late.ground_amount_m() == 0.0);
+  CHECK_THROWS_AS(late.start_ground_at(late.time_s() - dt), input_error);  // not in the past
+  late.start_ground_at(start);
+  CHECK(late.ground().duration_s() == doctest::Approx(start + 0.02 / 0.5));
+  for (std::size_t k = decided; k < saved; ++k) late.step();
+  CHECK_THROWS_AS(late.start_ground_at(late.time_s()), input_error);  // the ground has started
+  const auto path = std::filesystem::temp_directory_path() / "pipedem_checkpoint_late_start.bin";
+  late.save_checkpoint(path);
+  auto resumed = scene(1.0);  // built with the far start; the checkpoint brings the chosen one
+  resumed.load_checkpoint(path);
+  for (std::size_t k = saved; k < total; ++k) resumed.step();
+  std::filesystem::remove(path);
+
+  // the +x end, held to the +x block, has moved by half the offset along y (MovingBlock::both)
+  const auto& m = resumed.pipe().model();
+  const auto last_y = Eigen::Index(6 * (m.nodes() - 1) + 1);
+  CHECK(std::abs(resumed.pipe().displacements()[last_y]) == doctest::Approx(0.5 * 0.5 * (resumed.pipe().time_s() - start)).epsilon(1e-9));
+  CHECK((built.soil.particles.position_m.array() == resumed.soil.particles.position_m.array()).all());
+  CHECK((built.pipe().displacements().array() == resumed.pipe().displacements().array()).all());
+}
+
 TEST_CASE("a checkpoint of another scene type, or a damaged one, is refused naming the file") {
   auto sim = scene();
   const auto path = std::filesystem::temp_directory_path() / "pipedem_checkpoint_other.bin";
   {
     std::ofstream f(path, std::ios::binary);
-    f << "pipedem-checkpoint 1\n";
+    f << Sim::checkpoint_kind << "\n";
     const std::int64_t n = 5;
     f.write(reinterpret_cast<const char*>(&n), sizeof n);
     f << "other";

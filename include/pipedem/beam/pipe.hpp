@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -134,6 +135,23 @@ class Pipe {
   const Mat3& node_rotation(index_t n) const { return rotation_[n]; }
   const element_type& element(std::size_t e) const { return elements_[e]; }
   const Model& model() const { return model_; }
+  /// \brief New histories for the prescribed DOFs: the same DOFs in the same order (the solver's
+  /// partition is kept), each giving the value it holds now. For a ground whose start is decided
+  /// during the run (Simulator::start_ground_at).
+  void set_prescribed_histories(const std::vector<Prescribed>& p) {
+    if (p.size() != model_.prescribed.size()) throw input_error("pipe prescribed DOFs", static_cast<double>(p.size()), "as many as the model's, " + std::to_string(model_.prescribed.size()));
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto& was = model_.prescribed[k];
+      if (p[k].node != was.node || p[k].dof != was.dof)
+        throw input_error("pipe prescribed DOF " + std::to_string(k), static_cast<double>(Model::dof(p[k].node, p[k].dof)),
+                          "the model's DOF " + std::to_string(Model::dof(was.node, was.dof)));
+      const double now = u_[Model::dof(was.node, was.dof)], next = p[k].at(time_);
+      if (std::abs(next - now) > 1e-9 * (1.0 + std::abs(now)))  // [m] or [rad]: a ramp evaluated at its start may leave 1e-12
+        throw input_error("pipe prescribed value at t = " + std::to_string(time_) + " s, DOF " + std::to_string(Model::dof(was.node, was.dof)), next,
+                          "the value it holds now, " + std::to_string(now));
+    }
+    model_.prescribed = p;
+  }
   std::size_t factorisations() const {
     if constexpr (Solver::implicit) return solve_->factorisations();
     else return 0;
