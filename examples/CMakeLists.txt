@@ -26,21 +26,25 @@ target_link_libraries(reverse_fault PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(reverse_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault)
 
 # the physics direction at a tiny size: 45 deg compresses the pipe at least 10 % more than 61 deg, on the foot wall
+# (the bed let come to rest around the pipe first, at 0.5 s: --settle-max)
 add_test(NAME example_reverse_fault COMMAND reverse_fault --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --check
-         --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
+         --settle-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
 
-# resumed from a checkpoint taken near the end of the slip: the series, the profile at the offset
-# and the frame lists (the observer's, carried in the checkpoint) come out as if never stopped
+# resumed from a checkpoint taken while the bed lies still (at 0.09 s; the fault starts at the
+# 0.1 s cap): the series, the profile at the offset and the frame lists (the observer's, carried in
+# the checkpoint) come out as if never stopped
 add_test(NAME example_reverse_fault_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:reverse_fault>
                  ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/resume_test dip61_checkpoint.bin
                  dip61_series.csv,profile_dip61_offset50mm.csv,dip61.pvd,dip61_pipe.pvd
-                 --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --dip 61 --checkpoint-every 0.02)
+                 --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --dip 61 --settle-max 0.1 --checkpoint-every 0.09)
 
 # the full scale's workflow: one process a dip into one --out, then --report from their profiles
+# (the fault at a fixed 0.05 s: the workflow is under test, not the bedding)
 add_test(NAME example_reverse_fault_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reverse_fault/report_test.sh $<TARGET_FILE:reverse_fault>
-                 ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/report_test --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05)
+                 ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/report_test --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05
+                 --settle-max 0.05)
 
 add_executable(axial_pullout axial_pullout/main.cpp)
 target_link_libraries(axial_pullout PRIVATE pipedem::pipedem pipedem_warnings)

@@ -4,7 +4,8 @@
 //
 //   reverse_fault [--dip 61|45|both] [--length 2.4] [--width 0.5] [--height 0.8] [--burial 0.4]
 //                 [--offsets 0.1,0.2] [--d-min 0.03] [--d-max 0.06] [--grain-density 2650]
-//                 [--rolling 0.5] [--step-fraction 0.4] [--settle 0.05] [--beam-every 0] [--packing FILE]
+//                 [--rolling 0.5] [--step-fraction 0.4] [--settle 0.05] [--settle-max 0] [--beam-every 0]
+//                 [--packing FILE]
 //                 [--out out/reverse_fault] [--threads N] [--check] [--check-error] [--full]
 //                 [--dry-run] [--report] [--checkpoint-every S] [--resume CHECKPOINT]
 //
@@ -66,7 +67,10 @@ struct Options {
   std::vector<double> dips{61.0, 45.0}, offsets_m{0.1, 0.2};
   double length_m = 2.4, width_m = 0.5, height_m = 0.8, burial_m = 0.4;
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
-  double settle_s = 0.05;  ///< the ground still, the pipe in place, before the fault sets off [s]
+  /// The ground still, the pipe in place, at least settle_s and until the soil is at rest (bed_in), at
+  /// most settle_max_s [s]; then the fault sets off. settle_max_s 0 (the default): = settle_s, a fixed
+  /// start (the bedding to rest makes the scaled default's dips about 4 times as long).
+  double settle_s = 0.05, settle_max_s = 0.0;
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";
   bool check = false, check_error = false, dry_run = false, report = false;
@@ -101,11 +105,24 @@ S make_soil(const Options& o) {
   return soil;
 }
 
+/// The steel pipe along x at the burial depth, its ends fixed to the end walls; `surface` its contact law.
+PipeSetup<Pipe, Law, Rolling> pipe_setup(const Options& o, const Law& surface) {
+  const double pipe_z = o.height_m - o.burial_m;
+  const beam::BilinearSteel steel{};  // table 2: E 2e11, E_t 1.4e9, yield +-2.41e8 Pa; density 7850 kg/m^3
+  const auto section = beam::AnnularSection::from_diameters(pipe_do, pipe_di);
+  auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(o.length_m, 0, pipe_z), pipe_elements(o.length_m), section,
+                                     beam::LinearElastic{steel.young_modulus_pa, 0.3, steel.density_kgm3});
+  PipeSetup<Pipe, Law, Rolling> setup{model, steel, beam::Newmark{0.5, 0.25, rayleigh_alpha, rayleigh_beta}, {PipeEnd::fixed, PipeEnd::fixed}, surface, {}};
+  setup.beam_every = o.beam_every;
+  return setup;
+}
+
 Vec3 box_lo(const Options& o) { return {0.0, -0.5 * o.width_m, 0.0}; }
 Vec3 box_hi(const Options& o) { return {o.length_m, 0.5 * o.width_m, o.height_m}; }
 
-/// Random cloud, sedimentation under gravity in the closed container, the pipe's volume emptied,
-/// and a short settling around the hole; saved to out/packing.txt.
+/// Random cloud, sedimentation under gravity in the closed container, the pipe's volume emptied;
+/// saved to out/packing.txt. The grains above the emptied hole come down onto the pipe in the run
+/// (bed_in).
 dem::Packing build_packing(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto soil = make_soil<DepositionSoil>(o);
@@ -189,6 +206,38 @@ Peaks profile_peaks(const std::string& path) {
   return p;
 }
 
+/// \brief The bed lies still around the pipe, at least --settle and at most --settle-max, until it
+/// is at rest: kinetic energy ratio below 1e-4 and unbalanced force ratio below 0.02
+/// (dem::rest_ratios), checked every 5 ms; then the fault's start is moved to now. The packing's
+/// hole is up to a grain's radius wider than the pipe (the grains that reached into it were
+/// removed), and the grains above it come down onto the pipe first (docs/reverse_fault.md, "The
+/// start"). The pour's 1e-5 is not used: under the run's dashpots alone (no local damping) the
+/// ctest's scene stays at 2e-5 to 1e-4 from 0.5 s to 1 s. A resumed run goes on where it was (the
+/// checkpoint holds the start); a signal leaves it with the simulator stopped().
+/// The grains at the fault's start, once at rest, go to `bedded_path`: a packing whose runs start at
+/// rest (read back with --packing, the bed does not move again: the lost springs do not matter).
+template <class Observe>
+void bed_in(Sim& sim, const Options& o, const Observe& observe, std::size_t every, const std::string& bedded_path, const dem::Packing& packing) {
+  const double check_s = 0.005, half_step = 0.5 * sim.soil.dt_s();
+  const auto still = [&] { return sim.ground().offset.start_s > sim.time_s() + half_step; };
+  if (!still()) return;  // resumed after the fault set off
+  while (still()) {
+    const double next = check_s * (std::floor((sim.time_s() + half_step) / check_s) + 1.0);  // on the same grid after a resume
+    sim.run_until(std::min(next, sim.ground().offset.start_s), observe, every);
+    if (sim.stopped()) return;
+    const auto [ke, unbalanced] = dem::rest_ratios(sim.soil);
+    std::printf("\rbedding in: t = %.3f s, kinetic energy ratio %.2e, unbalanced force ratio %.3f   ", sim.time_s(), ke, unbalanced);
+    std::fflush(stdout);
+    if (sim.time_s() >= o.settle_s - half_step && ke < 1e-4 && unbalanced < 0.02) {
+      if (still()) sim.start_ground_at(sim.time_s());
+      dem::save_packing(bedded_path, sim.soil.particles, packing.lo_m, packing.hi_m);
+      std::printf("\n  the fault sets off at t = %.3f s, the bed at rest (its grains: %s)\n", sim.time_s(), bedded_path.c_str());
+      return;
+    }
+  }
+  std::printf("\n  the fault sets off at t = %.3f s (--settle-max), the bed not at rest\n", sim.time_s());
+}
+
 /// One dip's peaks at each offset; exit_code 128 + the signal's number if a signal stopped it.
 struct DipResult {
   std::map<double, Peaks> by_offset;
@@ -199,20 +248,15 @@ struct DipResult {
 DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
-  const double pipe_z = o.height_m - o.burial_m, settle_s = o.settle_s;
+  const double pipe_z = o.height_m - o.burial_m;
   const double x_f = 0.5 * o.length_m;
-  const ground::DipSlip fault{x_f, pipe_z, dip, ground::Sense::reverse, ground::Ramp{1.0, o.offsets_m.back(), settle_s}};
+  // the start at the latest; bed_in() moves it earlier once the bed is at rest
+  const ground::DipSlip fault{x_f, pipe_z, dip, ground::Sense::reverse, ground::Ramp{1.0, o.offsets_m.back(), o.settle_max_s}};
   Sim sim(soil);
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.6));
-  const beam::BilinearSteel steel{};  // table 2: E 2e11, E_t 1.4e9, yield +-2.41e8 Pa; density 7850 kg/m^3
-  const auto section = beam::AnnularSection::from_diameters(pipe_do, pipe_di);
-  const int elements = pipe_elements(o.length_m);
-  auto model = beam::Model::straight(Vec3(0, 0, pipe_z), Vec3(o.length_m, 0, pipe_z), elements, section, beam::LinearElastic{steel.young_modulus_pa, 0.3, steel.density_kgm3});
-  PipeSetup<Pipe, Law, Rolling> setup{model, steel, beam::Newmark{0.5, 0.25, rayleigh_alpha, rayleigh_beta},
-                                      {PipeEnd::fixed, PipeEnd::fixed}, paper_law(), {}};
-  setup.beam_every = o.beam_every;
-  sim.set_pipe(setup);
+  sim.set_pipe(pipe_setup(o, paper_law()));
   sim.prepare();
+  const int elements = pipe_elements(o.length_m);
   std::printf("dip %.0f deg: %zu grains, pipe %d elements of %.2f m at depth %.2f m, dt %.3g s (%.2f of the limit), pipe every %d steps\n",
               dip, sim.soil.particles.size(), elements, o.length_m / elements, o.burial_m, sim.soil.dt_s(),
               sim.soil.dt_s() / sim.soil.setup_time_step_limit_s(), sim.beam_every());
@@ -238,7 +282,8 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
     checkpoints.observe(s);
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
-  sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  bed_in(sim, o, observe, every, o.out + "/" + tag + "_bedded_packing.txt", packing);
+  sim.run_until(sim.ground().duration_s() + 1e-9, observe, every, true);
   std::map<double, Peaks> out;
   if (checkpoints.save_if_stopped(sim)) {
     series.write();
@@ -277,6 +322,7 @@ int main(int argc, char** argv) {
       else if (key == "--rolling") o.rolling = args.number();
       else if (key == "--step-fraction") o.step_fraction = args.number();
       else if (key == "--settle") o.settle_s = args.number();
+      else if (key == "--settle-max") o.settle_max_s = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
       else if (key == "--packing") o.packing = args.value();
       else if (key == "--out") o.out = args.value();
@@ -291,7 +337,7 @@ int main(int argc, char** argv) {
       } else if (o.checkpoints.read(args)) continue;
       else
         throw input_error("option", key, "--dip, --length, --width, --height, --burial, --offsets, --d-min, --d-max, --grain-density, "
-                                         "--rolling, --step-fraction, --settle, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --report, --full, "
+                                         "--rolling, --step-fraction, --settle, --settle-max, --beam-every, --packing, --out, --threads, --check, --check-error, --dry-run, --report, --full, "
                                          "--checkpoint-every, --resume");
     }
     for (double d : o.dips)
@@ -308,6 +354,9 @@ int main(int argc, char** argv) {
     check::in_range("--step-fraction", o.step_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
     check::positive("--offsets", o.offsets_m.front());
     check::non_negative("--settle", o.settle_s);
+    if (o.settle_max_s == 0.0) o.settle_max_s = o.settle_s;
+    if (!(o.settle_max_s >= o.settle_s && std::isfinite(o.settle_max_s)))
+      throw input_error("--settle-max", o.settle_max_s, ">= --settle (" + std::to_string(o.settle_s) + " s) and finite, or 0 (= --settle: a fixed start)");
     if (!(o.burial_m > 0.5 * pipe_do && o.burial_m < o.height_m - 0.5 * pipe_do - 2 * o.d_max_m))
       throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the pipe radius and two grains");
     std::filesystem::create_directories(o.out);
