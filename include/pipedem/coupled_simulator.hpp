@@ -386,7 +386,7 @@ class Simulator {
         throw input_error("pipe.wall_stiffness_npm", s.wall_stiffness_npm, "0 in a soil that tracks energy (the pipe-wall springs are not in its account)");
       check_pipe_inside_particles(s.model);
       beam::Model held = hold_pipe_ends(s.model, ground_, s.ends);
-      pipe_.emplace(held, s.material, s.solver);
+      pipe_.emplace(held, s.material, s.solver, soil.time_s());  // a soil after its pour has its clock running
       contacts_.law = s.surface_law;
       contacts_.rolling = s.surface_rolling;
       contacts_.prepare();

@@ -54,6 +54,32 @@ TEST_CASE("one sphere at mid-span of a simply supported pipe: deflection P L^3 /
   CHECK(sim.pipe_contacts().touching() == 1);
 }
 
+TEST_CASE("the same on a soil whose clock has run: the pipe starts at the soil's time, not at zero") {
+  // the soil stepped alone for 0.5 s first (no gravity: nothing moves, only its clock), as a soil
+  // after its pour is; the pipe's state is extrapolated to the soil's time at every force pass
+  const double l = 1.0, r = 0.02, clock_s = 0.5;
+  DampedSoil soil;
+  soil.law = law(0.5);
+  soil.integrator.coefficient = 0.5;
+  soil.time_step.time_step_s = 1e-4;
+  soil.particles.add(Vec3(0.5, 0, 0.025 + r - 1e-5), r, 2500.0);
+  const Vec3 g = soil.gravity_mps2;
+  soil.gravity_mps2.setZero();
+  while (soil.time_s() < clock_s) soil.step();
+  soil.gravity_mps2 = g;
+  Simulator<DampedSoil, NewmarkPipe, none> sim(soil);
+  PipeSetup<NewmarkPipe, Law, none> setup{pipe_model(10, l, 0.0), hdpe, beam::Newmark{0.5, 0.25, 150.0, 0.0}, {PipeEnd::pinned, PipeEnd::pinned}, law(0.5)};
+  setup.self_weight = false;
+  sim.set_pipe(setup);
+  sim.run_until(clock_s + 1.0);
+  CHECK(sim.pipe().time_s() == doctest::Approx(sim.time_s()).epsilon(1e-3));
+  const double p = sim.soil.particles.mass_kg[0] * 9.81, ei = 1e9 * tube.second_moment_m4();
+  const double w = -sim.pipe().displacements()[beam::Model::dof(5, 2)];
+  CAPTURE(w);
+  CHECK(w == doctest::Approx(p * l * l * l / (48 * ei)).epsilon(0.01));
+  CHECK(sim.pipe_contacts().touching() == 1);
+}
+
 TEST_CASE("a column of spheres on a pipe: the supports carry its weight") {
   // five spheres in a frictionless chimney of walls above mid-span; pipe weight off
   const double l = 1.0, r = 0.02, gap = 1.0005 * r;

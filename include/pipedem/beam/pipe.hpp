@@ -62,10 +62,13 @@ class Pipe {
   /// How many times a step may be halved when Newton fails (1024 substeps at most).
   int max_bisections = 10;
 
-  Pipe(const Model& model, const Material& material, const Solver& solver = {})
-      : model_(model), solver_(solver), k_(model_), m_(model_), c_(model_) {
+  /// `start_time_s`: the time of the initial state (a coupled scene's soil may have run before the
+  /// pipe joins it); the prescribed histories are read from it on.
+  Pipe(const Model& model, const Material& material, const Solver& solver = {}, double start_time_s = 0.0)
+      : model_(model), solver_(solver), k_(model_), m_(model_), c_(model_), time_(start_time_s) {
     model_.validate();
     solver_.validate();
+    check::finite("pipe start_time_s", start_time_s);
     const auto n = static_cast<Eigen::Index>(model_.dofs());
     for (std::size_t e = 0; e < model_.elements.size(); ++e) {
       const auto& el = model_.elements[e];
@@ -77,8 +80,7 @@ class Pipe {
     element_tangent_.resize(elements_.size());
     u_ = v_ = a_ = reaction_ = f_int_ = load_ = committed_f_int_ = Eigen::VectorXd::Zero(n);
     rotation_.assign(model_.nodes(), Mat3::Identity());
-    const double time0 = 0.0;
-    for (const auto& p : model_.prescribed) u_[Model::dof(p.node, p.dof)] = p.at(time0);
+    for (const auto& p : model_.prescribed) u_[Model::dof(p.node, p.dof)] = p.at(time_);
     if constexpr (Solver::dynamic) {
       const MassMatrix kind = [&] {
         if constexpr (Solver::implicit) return solver_.mass;
