@@ -46,6 +46,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/bedding.hpp"
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
@@ -67,7 +68,7 @@ struct Options {
   std::vector<double> dips{61.0, 45.0}, offsets_m{0.1, 0.2};
   double length_m = 2.4, width_m = 0.5, height_m = 0.8, burial_m = 0.4;
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
-  /// The ground still, the pipe in place, at least settle_s and until the soil is at rest (bed_in), at
+  /// The ground still, the pipe in place, at least settle_s and until the soil is at rest (examples::bed_in), at
   /// most settle_max_s [s]; then the fault sets off. settle_max_s 0 (the default): = settle_s, a fixed
   /// start (the bedding to rest makes the scaled default's dips about 4 times as long).
   double settle_s = 0.05, settle_max_s = 0.0;
@@ -122,7 +123,7 @@ Vec3 box_hi(const Options& o) { return {o.length_m, 0.5 * o.width_m, o.height_m}
 
 /// Random cloud, sedimentation under gravity in the closed container, the pipe's volume emptied;
 /// saved to out/packing.txt. The grains above the emptied hole come down onto the pipe in the run
-/// (bed_in).
+/// (examples::bed_in).
 dem::Packing build_packing(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto soil = make_soil<DepositionSoil>(o);
@@ -206,38 +207,6 @@ Peaks profile_peaks(const std::string& path) {
   return p;
 }
 
-/// \brief The bed lies still around the pipe, at least --settle and at most --settle-max, until it
-/// is at rest: kinetic energy ratio below 1e-4 and unbalanced force ratio below 0.02
-/// (dem::rest_ratios), checked every 5 ms; then the fault's start is moved to now. The packing's
-/// hole is up to a grain's radius wider than the pipe (the grains that reached into it were
-/// removed), and the grains above it come down onto the pipe first (docs/reverse_fault.md, "The
-/// start"). The pour's 1e-5 is not used: under the run's dashpots alone (no local damping) the
-/// ctest's scene stays at 2e-5 to 1e-4 from 0.5 s to 1 s. A resumed run goes on where it was (the
-/// checkpoint holds the start); a signal leaves it with the simulator stopped().
-/// The grains at the fault's start, once at rest, go to `bedded_path`: a packing whose runs start at
-/// rest (read back with --packing, the bed does not move again: the lost springs do not matter).
-template <class Observe>
-void bed_in(Sim& sim, const Options& o, const Observe& observe, std::size_t every, const std::string& bedded_path, const dem::Packing& packing) {
-  const double check_s = 0.005, half_step = 0.5 * sim.soil.dt_s();
-  const auto still = [&] { return sim.ground().offset.start_s > sim.time_s() + half_step; };
-  if (!still()) return;  // resumed after the fault set off
-  while (still()) {
-    const double next = check_s * (std::floor((sim.time_s() + half_step) / check_s) + 1.0);  // on the same grid after a resume
-    sim.run_until(std::min(next, sim.ground().offset.start_s), observe, every);
-    if (sim.stopped()) return;
-    const auto [ke, unbalanced] = dem::rest_ratios(sim.soil);
-    std::printf("\rbedding in: t = %.3f s, kinetic energy ratio %.2e, unbalanced force ratio %.3f   ", sim.time_s(), ke, unbalanced);
-    std::fflush(stdout);
-    if (sim.time_s() >= o.settle_s - half_step && ke < 1e-4 && unbalanced < 0.02) {
-      if (still()) sim.start_ground_at(sim.time_s());
-      dem::save_packing(bedded_path, sim.soil.particles, packing.lo_m, packing.hi_m);
-      std::printf("\n  the fault sets off at t = %.3f s, the bed at rest (its grains: %s)\n", sim.time_s(), bedded_path.c_str());
-      return;
-    }
-  }
-  std::printf("\n  the fault sets off at t = %.3f s (--settle-max), the bed not at rest\n", sim.time_s());
-}
-
 /// One dip's peaks at each offset; exit_code 128 + the signal's number if a signal stopped it.
 struct DipResult {
   std::map<double, Peaks> by_offset;
@@ -250,7 +219,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
   soil.particles = packing.particles;
   const double pipe_z = o.height_m - o.burial_m;
   const double x_f = 0.5 * o.length_m;
-  // the start at the latest; bed_in() moves it earlier once the bed is at rest
+  // the start at the latest; examples::bed_in moves it earlier once the bed is at rest
   const ground::DipSlip fault{x_f, pipe_z, dip, ground::Sense::reverse, ground::Ramp{1.0, o.offsets_m.back(), o.settle_max_s}};
   Sim sim(soil);
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.6));
@@ -282,7 +251,8 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
     checkpoints.observe(s);
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
-  bed_in(sim, o, observe, every, o.out + "/" + tag + "_bedded_packing.txt", packing);
+  // the bed let come to rest around the pipe first, at most until --settle-max (examples/common/bedding.hpp)
+  examples::bed_in(sim, o.settle_s, observe, every, o.out + "/" + tag + "_bedded_packing.txt", packing.lo_m, packing.hi_m);
   sim.run_until(sim.ground().duration_s() + 1e-9, observe, every, true);
   std::map<double, Peaks> out;
   if (checkpoints.save_if_stopped(sim)) {

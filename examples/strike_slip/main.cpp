@@ -6,7 +6,7 @@
 //
 //   strike_slip [--length 0.8] [--width 0.3] [--height 0.15] [--grain-d 0.015] [--slip 0.05]
 //               [--pipe-modulus 1e7] [--rolling-alpha 0.1] [--packing FILE] [--seed 7]
-//               [--dt-fraction 0.4] [--beam-every N] [--checkpoint-every S] [--resume CHECKPOINT]
+//               [--dt-fraction 0.4] [--beam-every N] [--settle-max 0] [--checkpoint-every S] [--resume CHECKPOINT]
 //               [--out out/strike_slip] [--threads N] [--check] [--check-error] [--small-displacement] [--scale-springs] [--full]
 //               [--dry-run]
 //
@@ -55,6 +55,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/bedding.hpp"
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
@@ -79,6 +80,9 @@ struct Options {
   double length_m = 0.8, width_m = 0.3, height_m = 0.15, grain_d_m = 0.015, slip_m = 0.05;
   double pipe_modulus_pa = 1.0e7, rolling_alpha = 0.1, dt_fraction = 0.4;
   int beam_every = 0;
+  /// the ground still, the pipe in place, 0.05 s and then until the bed is at rest (examples::bed_in),
+  /// at most this long [s]; 0 (the default): the fixed start at 0.05 s
+  double settle_max_s = 0.0;
   unsigned packing_seed = 7;  ///< the random cloud's seed (an ensemble of packings: bench/diameter_sweep.sh)
   std::string packing, out = "out/strike_slip";
   examples::CheckpointOptions checkpoints;
@@ -219,7 +223,8 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
   const double settle_s = 0.05, x_f = 0.5 * o.length_m;
   // the offset is of the +x block relative to the -x one; each moves half of it (paper: both halves at 5 cm/s)
-  const ground::StrikeSlip fault{x_f, 90.0, ground::Ramp{2 * slip_rate, o.slip_m, settle_s}, ground::MovingBlock::both};
+  // the start at the latest (--settle-max); examples::bed_in moves it earlier once the bed is at rest
+  const ground::StrikeSlip fault{x_f, 90.0, ground::Ramp{2 * slip_rate, o.slip_m, std::max(settle_s, o.settle_max_s)}, ground::MovingBlock::both};
   Sim sim(soil);
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.1), ends_and_floor);
   const beam::LinearElastic material{o.pipe_modulus_pa, 0.3, pipe_density};
@@ -292,7 +297,8 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
     checkpoints.observe(s);  // last: the checkpoint holds this observation's rows and frame
   };
   const auto every = std::max<std::size_t>(1, static_cast<std::size_t>(0.002 / sim.soil.dt_s()));
-  sim.run_until(fault.duration_s() + 1e-9, observe, every, true);
+  examples::bed_in(sim, settle_s, observe, every, o.out + "/bedded_packing.txt", packing.lo_m, packing.hi_m);
+  sim.run_until(sim.ground().duration_s() + 1e-9, observe, every, true);
   if (checkpoints.save_if_stopped(sim)) {
     series.write();
     nodes.write();
@@ -407,6 +413,7 @@ int main(int argc, char** argv) {
       else if (key == "--seed") o.packing_seed = args.seed();
       else if (key == "--dt-fraction") o.dt_fraction = args.number();
       else if (key == "--beam-every") o.beam_every = args.beam_every();
+      else if (key == "--settle-max") o.settle_max_s = args.number();
       else if (o.checkpoints.read(args)) continue;
       else if (key == "--out") o.out = args.value();
       else if (key == "--threads") args.threads();
@@ -419,10 +426,11 @@ int main(int argc, char** argv) {
       else if (key == "--full") o.height_m = 0.295, o.grain_d_m = 0.01;
       else
         throw input_error("option", key, "--length, --width, --height, --grain-d, --slip, --pipe-modulus, --rolling-alpha, --packing, --seed, "
-                                         "--dt-fraction, --beam-every, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --small-displacement, "
+                                         "--dt-fraction, --beam-every, --settle-max, --checkpoint-every, --resume, --out, --threads, --check, --check-error, --energy, --small-displacement, "
                                          "--scale-springs, --full, --dry-run");
     }
     check::positive("--slip", o.slip_m);
+    check::non_negative("--settle-max", o.settle_max_s);
     check::positive("--pipe-modulus", o.pipe_modulus_pa);
     check::non_negative("--rolling-alpha", o.rolling_alpha);
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");

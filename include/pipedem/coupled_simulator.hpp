@@ -163,6 +163,12 @@ class Simulator {
   /// then lets the ground go. Allowed while the ground has not started (its start still ahead, or
   /// now), to a time no earlier than now; the pipe ends' prescribed motion follows. Checkpoints keep
   /// the start.
+  /// When the ground movement starts [s] (ground_has_start).
+  double ground_start_s() const
+    requires ground_has_start
+  {
+    return const_cast<Simulator*>(this)->ground_start_ref();
+  }
   void start_ground_at(double start_s)
     requires(has_ground && ground_has_start)
   {
@@ -171,7 +177,7 @@ class Simulator {
       throw input_error("ground start_s (to move)", ground_start_s(), ">= the present time " + std::to_string(now) + " s: the ground has already started");
     check::finite("ground start_s", start_s);
     if (!(start_s >= now)) throw input_error("ground start_s", start_s, ">= the present time " + std::to_string(now) + " s");
-    ground_start_s() = start_s;
+    ground_start_ref() = start_s;
     ground_.validate();
     if (prepared_) follow_ground_at_pipe_ends();
   }
@@ -361,16 +367,15 @@ class Simulator {
     ar(soil, beam_every_, since_beam_, pipe_limit_s_, node_load_, load_sum_, weight_, reference_, soil_rebuilds_, start_displacement_,
        contacts_initial_j_, contact_work_);
     if constexpr (has_pipe) ar(*pipe_, contacts_, state_);
-    if constexpr (ground_has_start) ar(ground_start_s());
+    if constexpr (ground_has_start) ar(ground_start_ref());
   }
 
-  double& ground_start_s() {
+  double& ground_start_ref() {
     if constexpr (requires { ground_.offset.start_s; }) return ground_.offset.start_s;
     else if constexpr (requires { ground_.movement.start_s; }) return ground_.movement.start_s;
     else if constexpr (requires { ground_.pull.start_s; }) return ground_.pull.start_s;
     else return ground_.start_s;
   }
-  double ground_start_s() const { return const_cast<Simulator*>(this)->ground_start_s(); }
   /// The pipe ends' prescribed motion from the ground as it now is (its start may have moved).
   void follow_ground_at_pipe_ends() {
     if constexpr (has_pipe && ground_has_start) pipe_->set_prescribed_histories(hold_pipe_ends(setup_->model, ground_, setup_->ends).prescribed);
