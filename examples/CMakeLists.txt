@@ -26,7 +26,7 @@ target_link_libraries(reverse_fault PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(reverse_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault)
 
 # the physics direction at a tiny size: 45 deg compresses the pipe at least 10 % more than 61 deg, on the foot wall
-# (the bed let come to rest around the pipe first, at 0.5 s: --settle-max)
+# (the bed let come to rest around the pipe first, at 0.40 s: --settle-max)
 add_test(NAME example_reverse_fault COMMAND reverse_fault --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --check
          --settle-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
 

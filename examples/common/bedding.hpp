@@ -5,7 +5,9 @@
 // (docs/reverse_fault.md, "The start"). bed_in() lets the scene lie still, at least `min_s`, until
 // it is at rest, and at most until the ground's start as built; then it moves that start to now
 // (Simulator::start_ground_at) and writes the grains as a packing that starts at rest.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <string>
 

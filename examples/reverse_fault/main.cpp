@@ -70,7 +70,7 @@ struct Options {
   double d_min_m = 0.03, d_max_m = 0.06, grain_density = 2650.0, rolling = 0.5, step_fraction = 0.4;
   /// The ground still, the pipe in place, at least settle_s and until the soil is at rest (examples::bed_in), at
   /// most settle_max_s [s]; then the fault sets off. settle_max_s 0 (the default): = settle_s, a fixed
-  /// start (the bedding to rest makes the scaled default's dips about 4 times as long).
+  /// start (the bedding to rest makes each dip of the scaled default about 2.4 times as long).
   double settle_s = 0.05, settle_max_s = 0.0;
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
   std::string packing, out = "out/reverse_fault";

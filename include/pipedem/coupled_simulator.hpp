@@ -158,17 +158,16 @@ class Simulator {
   /// settlement's start_s).
   static constexpr bool ground_has_start = requires(Ground g) { g.offset.start_s; } || requires(Ground g) { g.movement.start_s; } ||
                                            requires(Ground g) { g.pull.start_s; } || requires(Ground g) { g.start_s; };
-  /// \brief Moves the ground movement's start to `start_s` [s]: a scene lies still, its soil
-  /// bedding in around the pipe, until it is at rest (dem::settle with this simulator's step), and
-  /// then lets the ground go. Allowed while the ground has not started (its start still ahead, or
-  /// now), to a time no earlier than now; the pipe ends' prescribed motion follows. Checkpoints keep
-  /// the start.
   /// When the ground movement starts [s] (ground_has_start).
   double ground_start_s() const
     requires ground_has_start
   {
-    return const_cast<Simulator*>(this)->ground_start_ref();
+    return const_cast<Simulator*>(this)->ground_start_ref();  // ground_start_ref only reads here
   }
+  /// \brief Moves the ground movement's start to `start_s` [s]: a scene lies still, its soil
+  /// bedding in around the pipe, until it is at rest (examples/common/bedding.hpp), and then lets
+  /// the ground go. Allowed while the ground has not started (its start still ahead, or now), to a
+  /// time no earlier than now; the pipe ends' prescribed motion follows. Checkpoints keep the start.
   void start_ground_at(double start_s)
     requires(has_ground && ground_has_start)
   {
