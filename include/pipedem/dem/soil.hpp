@@ -550,19 +550,24 @@ class Soil {
   /// whether some particle moved more than half the skin since the last one (with the walls'
   /// travel), and whether the state turned non-finite or a particle runs away (instability_error).
   bool open_step(double dt) {
-    const auto n = static_cast<std::int64_t>(particles.size());
     const double dt2 = dt * dt, runaway_fraction = time_step.runaway_fraction;
     double max_sq = 0.0;
     bool bad = false, runaway = false;
-#pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad, runaway)
-    for (std::int64_t k = 0; k < n; ++k) {
-      const auto i = static_cast<Eigen::Index>(k);
-      integrator.first_half(particles, i, dt);
-      const double d = (particles.position_m.col(i) - reference_.col(i)).squaredNorm();
-      const double v2 = particles.velocity_mps.col(i).squaredNorm();
-      bad = bad || !std::isfinite(d) || !std::isfinite(v2);
-      runaway = runaway || v2 * dt2 > runaway_fraction * runaway_fraction * particles.radius_m[i] * particles.radius_m[i];
-      max_sq = std::max(max_sq, d);
+    // each thread on the particles of its force pass (thread_range), which its cache holds
+#pragma omp parallel reduction(max : max_sq) reduction(|| : bad, runaway)
+    {
+      const auto [first, last] = thread_range();
+      const double t0 = busy_clock_s();
+      for (index_t k = first; k < last; ++k) {
+        const auto i = static_cast<Eigen::Index>(k);
+        integrator.first_half(particles, i, dt);
+        const double d = (particles.position_m.col(i) - reference_.col(i)).squaredNorm();
+        const double v2 = particles.velocity_mps.col(i).squaredNorm();
+        bad = bad || !std::isfinite(d) || !std::isfinite(v2);
+        runaway = runaway || v2 * dt2 > runaway_fraction * runaway_fraction * particles.radius_m[i] * particles.radius_m[i];
+        max_sq = std::max(max_sq, d);
+      }
+      add_busy_s(busy_clock_s() - t0);
     }
     if (bad) report_non_finite();
     if (runaway) report_runaway();
@@ -571,9 +576,47 @@ class Soil {
 
   /// The integrator's closing half of every particle (after other bodies added their forces).
   void close_step(double dt) {
-    const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) integrator.second_half(particles, static_cast<Eigen::Index>(k), dt);
+#pragma omp parallel
+    {
+      const auto [first, last] = thread_range();
+      for (index_t k = first; k < last; ++k) integrator.second_half(particles, static_cast<Eigen::Index>(k), dt);
+    }
+  }
+
+  /// Where thread t of `threads` starts: the ranges of the last rebuild (balance_thread_ranges), or
+  /// equal counts for another thread count.
+  index_t range_start(int t, int threads) const {
+    const auto n = static_cast<std::uint64_t>(particles.size());
+    if (range_starts_.size() == static_cast<std::size_t>(threads) + 1 && range_starts_.back() == static_cast<index_t>(n))
+      return range_starts_[static_cast<std::size_t>(t)];
+    return static_cast<index_t>(n * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads));
+  }
+  /// This thread's particles [first, last). Call inside a parallel region.
+  std::pair<index_t, index_t> thread_range() const {
+    int thread = 0, threads = 1;
+#if defined(_OPENMP)
+    thread = omp_get_thread_num();
+    threads = omp_get_num_threads();
+#endif
+    return {range_start(thread, threads), range_start(thread + 1, threads)};
+  }
+
+  /// A thread's clock for busy_s_ (0 without OpenMP, where nothing is balanced).
+  static double busy_clock_s() {
+#if defined(_OPENMP)
+    return omp_get_wtime();
+#else
+    return 0.0;
+#endif
+  }
+  /// Add to this thread's busy time since the last rebuild (a thread's own slot: no race).
+  void add_busy_s(double s) {
+#if defined(_OPENMP)
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    if (t < busy_s_.size()) busy_s_[t].s += s;
+#else
+    (void)s;
+#endif
   }
 
   /// Stops the run while the state is still finite, so that the observers can write it.
@@ -667,7 +710,12 @@ class Soil {
   /// and its wall pairs. A bed's contacts need not be spread evenly through it, and in cell order
   /// (z slowest) equal particle counts gave one thread 7.7 times the touching pairs of the other
   /// (paper 000's full scale at 52 ms, its top metre falling onto the pipe: docs/reverse_fault.md).
-  /// Which thread computes a pair changes no bit (compute_forces), so neither does this.
+  /// The model's counts miss what costs differ between the ranges (their share of sliding or
+  /// shared pairs, whose caches), so each thread's measured busy time since the last rebuild (its
+  /// waits at barriers left out) corrects its range's share of the counted work: a thread that
+  /// took longer per unit of work gets less, by half the step to equal times (smoothed against the
+  /// timer's noise). Which thread computes a pair changes no bit (compute_forces), so neither does
+  /// this: the ranges follow the clock, the results do not.
   void balance_thread_ranges() {
     const auto n = static_cast<std::size_t>(particles.size());
     std::size_t threads = 1;
@@ -676,6 +724,7 @@ class Soil {
 #endif
     range_starts_.assign(threads + 1, static_cast<index_t>(n));
     range_starts_[0] = 0;
+    update_shares(threads);
     if (threads < 2 || n == 0) return;
     // relative costs, from the settle bench's profile: a touching pair's kernel about four times a
     // particle's passes, a candidate's test one
@@ -692,11 +741,36 @@ class Soil {
     for (double w : work_) total += w;
     double sum = 0.0;
     std::size_t t = 1;
+    double target = share_[0];
     for (std::size_t k = 0; k < n && t < threads; ++k) {
       sum += work_[k];
-      while (t < threads && sum >= total * static_cast<double>(t) / static_cast<double>(threads))
+      while (t < threads && sum >= total * target) {
         range_starts_[t++] = static_cast<index_t>(k + 1);
+        if (t < threads) target += share_[t - 1];
+      }
     }
+  }
+
+  /// Each range's share of the counted work for `threads` threads, from the busy times measured
+  /// since the last call (equal shares at first or for a new thread count); the times restart.
+  void update_shares(std::size_t threads) {
+    if (share_.size() != threads) {
+      share_.assign(threads, 1.0 / static_cast<double>(threads));
+    } else if (threads > 1 && std::all_of(busy_s_.begin(), busy_s_.end(), [](const BusyTime& b) { return b.s > 0.0; })) {
+      // time per unit share r_t = busy_t / share_t; equal times want shares in proportion to 1 / r_t
+      std::vector<double>& wanted = work_;  // scratch, refilled below
+      wanted.resize(threads);
+      double sum = 0.0;
+      for (std::size_t t = 0; t < threads; ++t) sum += wanted[t] = share_[t] / busy_s_[t].s;
+      double total = 0.0;
+      for (std::size_t t = 0; t < threads; ++t) {
+        const double equal = 1.0 / static_cast<double>(threads);
+        share_[t] = std::clamp(0.5 * (share_[t] + wanted[t] / sum), 0.25 * equal, 4.0 * equal);
+        total += share_[t];
+      }
+      for (double& x : share_) x /= total;
+    }
+    busy_s_.assign(threads, BusyTime{});
   }
 
   /// A bond holds its pair in the list however far it stretches: carry the bonded pairs of `list`
@@ -1073,13 +1147,8 @@ class Soil {
         thread = omp_get_thread_num();
         threads = omp_get_num_threads();
 #endif
-        // the ranges of the last rebuild (balance_thread_ranges), or equal counts for another thread count
-        const bool balanced = range_starts_.size() == static_cast<std::size_t>(threads) + 1 &&
-                              range_starts_.back() == static_cast<index_t>(n);
-        const auto range_start = [&](int t) {
-          return balanced ? range_starts_[static_cast<std::size_t>(t)] : static_cast<index_t>(n * t / threads);
-        };
-        const index_t first = range_start(thread), last = range_start(thread + 1);
+        const auto [first, last] = thread_range();
+        double t0 = busy_clock_s();
         const auto lo = [](const contact::IndexPair& p) { return std::min(p.i, p.j); };
         const std::size_t q0 = first_pair(pp_, first, lo), q1 = first_pair(pp_, last, lo);
         if (threads > 1) {
@@ -1096,8 +1165,10 @@ class Soil {
               pair_block<true>(q, std::min(z, q + pair_block_size), boundary, Pass::shared, dt, min_fn);
           };
           if (thread + 1 < threads) shared_part(first, last, false);
-          if (thread > 0) shared_part(range_start(thread - 1), first, true);
+          if (thread > 0) shared_part(range_start(thread - 1, threads), first, true);
+          add_busy_s(busy_clock_s() - t0);
 #pragma omp barrier
+          t0 = busy_clock_s();
         }
         for (index_t k = first; k < last; ++k) {
           const auto i = static_cast<Eigen::Index>(k);
@@ -1124,6 +1195,7 @@ class Soil {
         for (std::size_t q = first_pair(wp_, first, by_particle); q < w1; ++q) wall_kernel<true>(q, dt, min_fn_wall);
         if constexpr (Close)
           for (index_t k = first; k < last; ++k) integrator.second_half(particles, static_cast<Eigen::Index>(k), dt);
+        add_busy_s(busy_clock_s() - t0);
       }
       return;
     }
@@ -1344,6 +1416,11 @@ class Soil {
   int threads_used_ = 1;
   std::vector<index_t> range_starts_;  ///< the force pass's ranges: thread t owns [range_starts_[t], range_starts_[t + 1])
   std::vector<double> work_;           ///< balance_thread_ranges' work per particle
+  std::vector<double> share_;          ///< each range's share of that work (update_shares)
+  struct alignas(64) BusyTime {        // one cache line each: the threads add to their own every step
+    double s = 0.0;
+  };
+  std::vector<BusyTime> busy_s_;       ///< each thread's busy time in the step's passes since the last rebuild [s]
   VecX inv_mass_;
   Mat3X reference_;
   std::vector<Vec3> wall_reference_;
