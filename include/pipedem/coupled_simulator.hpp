@@ -154,15 +154,37 @@ class Simulator {
   /// The soil's box, against which the pipe is checked (set_ground sets it too).
   void set_soil_box(const Vec3& lo_m, const Vec3& hi_m) { box_ = {lo_m, hi_m}; }
 
-  /// Whether the ground movement has a start time that start_ground_at() can move (a ramp's or a
+  /// Whether the ground movement goes by a ramp (ground/movement.hpp): a fault's offset, a
+  /// landslide's movement or a pull.
+  static constexpr bool ground_has_ramp =
+      requires(Ground g) { g.offset; } || requires(Ground g) { g.movement; } || requires(Ground g) { g.pull; };
+ private:
+  /// The ground's ramp (ground_has_ramp), of a const ground or of one to change.
+  template <class G>
+  static auto& ramp_of(G& g)
+    requires ground_has_ramp
+  {
+    if constexpr (requires { g.offset; }) return g.offset;
+    else if constexpr (requires { g.movement; }) return g.movement;
+    else return g.pull;
+  }
+  /// The ground's start time [s]: its ramp's, or a settlement's own.
+  template <class G>
+  static auto& start_of(G& g)
+    requires(requires { ramp_of(g).start_s; } || requires { g.start_s; })
+  {
+    if constexpr (requires { ramp_of(g).start_s; }) return ramp_of(g).start_s;
+    else return g.start_s;
+  }
+ public:
+  /// Whether the ground movement has a start time that start_ground_at() can move (its ramp's or a
   /// settlement's start_s).
-  static constexpr bool ground_has_start = requires(Ground g) { g.offset.start_s; } || requires(Ground g) { g.movement.start_s; } ||
-                                           requires(Ground g) { g.pull.start_s; } || requires(Ground g) { g.start_s; };
+  static constexpr bool ground_has_start = requires(Ground g) { start_of(g); };
   /// When the ground movement starts [s] (ground_has_start).
   double ground_start_s() const
     requires ground_has_start
   {
-    return const_cast<Simulator*>(this)->ground_start_ref();  // ground_start_ref only reads here
+    return start_of(ground_);
   }
   /// \brief Moves the ground movement's start to `start_s` [s]: a scene lies still, its soil
   /// bedding in around the pipe, until it is at rest (examples/common/bedding.hpp), and then lets
@@ -176,7 +198,7 @@ class Simulator {
       throw input_error("ground start_s (to move)", ground_start_s(), ">= the present time " + std::to_string(now) + " s: the ground has already started");
     check::finite("ground start_s", start_s);
     if (!(start_s >= now)) throw input_error("ground start_s", start_s, ">= the present time " + std::to_string(now) + " s");
-    ground_start_ref() = start_s;
+    start_of(ground_) = start_s;
     ground_.validate();
     if (prepared_) follow_ground_at_pipe_ends();
   }
@@ -289,9 +311,7 @@ class Simulator {
   const Ground& ground() const { return ground_; }
   /// The relative offset (or movement) of the ground at the current time [m].
   double ground_amount_m() const {
-    if constexpr (requires { ground_.offset; }) return ground_.offset.amount_m(time_s());
-    else if constexpr (requires { ground_.movement; }) return ground_.movement.amount_m(time_s());
-    else if constexpr (requires { ground_.pull; }) return ground_.pull.amount_m(time_s());
+    if constexpr (ground_has_ramp) return ramp_of(ground_).amount_m(time_s());
     else if constexpr (requires { ground_.amount_m(0.0); }) return ground_.amount_m(time_s());
     else return 0.0;
   }
@@ -366,15 +386,9 @@ class Simulator {
     ar(soil, beam_every_, since_beam_, pipe_limit_s_, node_load_, load_sum_, weight_, reference_, soil_rebuilds_, start_displacement_,
        contacts_initial_j_, contact_work_);
     if constexpr (has_pipe) ar(*pipe_, contacts_, state_);
-    if constexpr (ground_has_start) ar(ground_start_ref());
+    if constexpr (ground_has_start) ar(start_of(ground_));
   }
 
-  double& ground_start_ref() {
-    if constexpr (requires { ground_.offset.start_s; }) return ground_.offset.start_s;
-    else if constexpr (requires { ground_.movement.start_s; }) return ground_.movement.start_s;
-    else if constexpr (requires { ground_.pull.start_s; }) return ground_.pull.start_s;
-    else return ground_.start_s;
-  }
   /// The pipe ends' prescribed motion from the ground as it now is (its start may have moved).
   void follow_ground_at_pipe_ends() {
     if constexpr (has_pipe && ground_has_start) pipe_->set_prescribed_histories(hold_pipe_ends(setup_->model, ground_, setup_->ends).prescribed);
@@ -471,9 +485,7 @@ class Simulator {
 
   /// Whether the ground movement is under way at t (its ramp's rate is non-zero).
   bool any_rate(double t) const {
-    if constexpr (requires { ground_.offset; }) return ground_.offset.rate_mps(t) > 0.0;
-    else if constexpr (requires { ground_.movement; }) return ground_.movement.rate_mps(t) > 0.0;
-    else if constexpr (requires { ground_.pull; }) return ground_.pull.rate_mps(t) > 0.0;
+    if constexpr (ground_has_ramp) return ramp_of(ground_).rate_mps(t) > 0.0;
     else if constexpr (requires { ground_.sinking(t); }) return ground_.sinking(t);
     else return false;
   }
