@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -160,6 +161,7 @@ TEST_CASE("a packing file round-trips to the bit and refuses malformed input") {
   CHECK(back.particles.mass_kg == p.mass_kg);
   CHECK(back.particles.material == p.material);
   CHECK(back.hi_m == s.hi_m);
+  std::remove(path.c_str());  // leave nothing behind in the directory the test ran in
   for (const char* bad : {"", "pipedem-packing 2\n", "pipedem-packing 1\nbox 0 0 0 1 1\n", "pipedem-packing 1\nbox 0 0 0 1 1 -1\ncount 0\n",
                           "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n",
                           "pipedem-packing 1\nbox 0 0 0 1 1 1\ncount 1\n0 0 nan 0.1 1 0\n",
