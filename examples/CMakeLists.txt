@@ -26,9 +26,15 @@ target_link_libraries(reverse_fault PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(reverse_fault PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault)
 
 # the physics direction at a tiny size: 45 deg compresses the pipe at least 10 % more than 61 deg, on the foot wall
-# (the bed let come to rest around the pipe first, at 0.40 s: --settle-max)
+# (the fixed start: the packing's bed is brought to rest on the pipe when it is built)
 add_test(NAME example_reverse_fault COMMAND reverse_fault --length 1.2 --width 0.3 --height 0.5 --burial 0.25 --offsets 0.05 --check
-         --settle-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
+         --out ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/test_out)
+# SIGINT in each phase of the packing's build (the pour, the bed brought to rest on the held pipe):
+# resumed from the pour's checkpoint, the packing of a run never stopped
+add_test(NAME example_reverse_fault_pour_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/pour_resume_test.sh $<TARGET_FILE:reverse_fault>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reverse_fault/pour_resume_test "packing:|the bed on the pipe"
+                 --length 0.72 --width 0.3 --height 0.45 --burial 0.2 --offsets 0.005 --dip 61)
 
 # resumed from a checkpoint taken while the bed lies still (at 0.09 s; the fault starts at the
 # 0.1 s cap): the series, the profile at the offset and the frame lists (the observer's, carried in

@@ -23,8 +23,8 @@
 // --full is the paper's ground, 12 m x 0.8 m x 2 m of 2-6 cm grains (the particle count follows
 // from the porosity: 230,810 from the fixed cloud; the paper's 3.14 M do not fit), 100 elements of 12 cm, burial
 // 1.0 m (not given in the paper), offsets 0.2 and 0.4 m.
-// The packing is built once (random cloud, deposition under gravity, the pipe's volume emptied)
-// and saved as packing.txt; --packing reuses it. --check exits non-zero unless the 45 deg fault
+// The packing is built once (random cloud, deposition under gravity, the pipe's volume emptied,
+// the bed brought to rest on the held pipe) and saved as packing.txt; --packing reuses it. --check exits non-zero unless the 45 deg fault
 // gives a peak compressive strain at least 10 % above the 61 deg one and compression lies on the
 // foot wall. --dry-run prints these parameters, once checked, and stops before the pour.
 //
@@ -121,15 +121,25 @@ PipeSetup<Pipe, Law, Rolling> pipe_setup(const Options& o, const Law& surface) {
 Vec3 box_lo(const Options& o) { return {0.0, -0.5 * o.width_m, 0.0}; }
 Vec3 box_hi(const Options& o) { return {o.length_m, 0.5 * o.width_m, o.height_m}; }
 
-/// Random cloud, sedimentation under gravity in the closed container, the pipe's volume emptied;
-/// saved to out/packing.txt. The grains above the emptied hole come down onto the pipe in the run
-/// (examples::bed_in).
-dem::Packing build_packing(const Options& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+/// The deposition's soil: the paper's springs without its dashpots, local damping 0.7.
+DepositionSoil deposition_soil(const Options& o) {
   auto soil = make_soil<DepositionSoil>(o);
   soil.law.normal_damping_nspm = soil.law.tangential_damping_nspm = 0.0;
   soil.integrator.coefficient = 0.7;
   soil.time_step.recommended_fraction = 0.4;
+  return soil;
+}
+using BeddingSim = Simulator<DepositionSoil, Pipe, ground::Still>;
+
+/// Random cloud, sedimentation under gravity in the closed container, the pipe's volume emptied,
+/// then the bed brought to rest on the pipe held in place; saved to out/packing.txt.
+/// The emptied hole is up to a grain's radius wider than the pipe (the grains that reached into it
+/// were removed), and the bed above it falls onto the pipe. In the run's physics that fall takes
+/// 0.4-0.5 s at the run's step (docs/reverse_fault.md, "The start"); in the deposition's it is done
+/// at a step about 40 times as large, so that a run starts on a bed at rest.
+dem::Packing build_packing(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto soil = deposition_soil(o);
   const Vec3 lo = box_lo(o), hi = box_hi(o);
   const double cloud_fraction = 0.35, settled_fraction = 0.6;
   const Vec3 cloud_hi(hi.x(), hi.y(), lo.z() + o.height_m * settled_fraction / cloud_fraction);
@@ -139,28 +149,51 @@ dem::Packing build_packing(const Options& o) {
   const auto c = dem::random_cloud(soil.particles, sizes, cloud);
   std::printf("packing: %zu grains of %.0f-%.0f mm in a cloud of %.2f x %.2f x %.2f m\n", c.placed, 1e3 * o.d_min_m, 1e3 * o.d_max_m,
               o.length_m, o.width_m, cloud_hi.z());
-  examples::PourCheckpoints checkpoints(soil, o.checkpoints, examples::pour_checkpoint_path(o.out));
+  // two bodies, two kinds of checkpoint: the pour's soil, then the bedding's simulator
+  const std::string path = examples::pour_checkpoint_path(o.out), bedding_kind = std::string(examples::pour_checkpoint_kind) + " (the bed on the held pipe)";
+  const bool resume_bedding = o.checkpoints.resumes_pour() && io::checkpoint_kind(o.checkpoints.resume) == bedding_kind;
+  examples::PourCheckpoints checkpoints(soil, o.checkpoints, path);
   auto report = examples::settle_progress(0.02);
   // at most 2 s for the default 0.8 m of ground, longer in proportion for a deeper one: the paper's
   // 2 m (--full) had a kinetic energy ratio of 5.1e-2 at 1.81 s, the 0.8 m one 1.3e-4 at 2 s
-  const double max_time_s = 2.0 * std::max(1.0, o.height_m / Options{}.height_m);
-  const auto r = dem::settle(soil, {.max_time_s = max_time_s, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
-                             [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
-  checkpoints.save_if_stopped(r, "while the packing was built");
-  std::printf("\n  deposited in %.3f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
-  const double coordination = dem::coordination_number(soil);
-  // the ground: grains below the target height; then the pipe's volume emptied
+  const double depth_scale = std::max(1.0, o.height_m / Options{}.height_m);
   const double pipe_z = o.height_m - o.burial_m;
-  soil.particles.erase_if([&](index_t i) { return soil.particles.position_m(2, i) > o.height_m; });
-  dem::remove_inside(soil.particles, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_do});
-  const double n = dem::porosity(soil.particles, Vec3(lo.x() + 0.1, lo.y() + 0.1, 0.1), Vec3(hi.x() - 0.1, hi.y() - 0.1, pipe_z - 0.5 * pipe_do - 0.05));
-  soil.particles.velocity_mps.setZero();
-  soil.particles.spin_radps.setZero();
-  std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f (deposited bed), %.0f s\n", soil.particles.size(), n,
-              coordination, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  dem::save_packing(o.out + "/packing.txt", soil.particles, lo, hi);
+  if (!resume_bedding) {
+    const auto r = dem::settle(soil, {.max_time_s = 2.0 * depth_scale, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.2},
+                               [&] { soil.step(); }, [&](const dem::SettleReport& s) { report(s), checkpoints.observe(s); }, checkpoints.from());
+    checkpoints.save_if_stopped(r, "while the packing was built");
+    std::printf("\n  deposited in %.3f s (%zu steps of %.3g s)%s\n", r.time_s, r.steps, soil.dt_s(), r.converged ? "" : " (not fully at rest)");
+    std::printf("  coordination %.2f (the deposited bed)\n", dem::coordination_number(soil));
+    // the ground: grains below the target height; then the pipe's volume emptied
+    soil.particles.erase_if([&](index_t i) { return soil.particles.position_m(2, i) > o.height_m; });
+    dem::remove_inside(soil.particles, {Vec3(0, 0, pipe_z), Vec3(1, 0, pipe_z), 0.5 * pipe_do});
+  }
+  // the bed on the pipe, held by its fixed ends, in the deposition's physics (resumed in this phase,
+  // the simulator is set up on the cloud and the checkpoint read over it)
+  auto bed_soil = deposition_soil(o);
+  bed_soil.particles = soil.particles;
+  bed_soil.particles.velocity_mps.setZero();
+  bed_soil.particles.spin_radps.setZero();
+  BeddingSim bed(bed_soil);
+  bed.set_ground({}, lo, Vec3(hi.x(), hi.y(), hi.z() + 0.6));
+  bed.set_pipe(pipe_setup(o, bed_soil.law));
+  bed.prepare();
+  examples::PourCheckpoints<BeddingSim> bedding(bed, o.checkpoints, path, bedding_kind);
+  std::printf("  the bed on the pipe (held at its ends), in the deposition's physics\n");
+  auto bed_report = examples::settle_progress(0.02);
+  const auto b = dem::settle(bed.soil, {.max_time_s = 3.0 * depth_scale, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.1},
+                             [&] { bed.step(); }, [&](const dem::SettleReport& s) { bed_report(s), bedding.observe(s); }, bedding.from());
+  bedding.save_if_stopped(b, "while the bed came to rest on the pipe");
+  std::printf("\n  at rest on the pipe in %.3f s (%zu steps)%s\n", b.time_s, b.steps, b.converged ? "" : " (not fully at rest)");
+  auto& p = bed.soil.particles;
+  p.velocity_mps.setZero();
+  p.spin_radps.setZero();
+  const double n = dem::porosity(p, Vec3(lo.x() + 0.1, lo.y() + 0.1, 0.1), Vec3(hi.x() - 0.1, hi.y() - 0.1, pipe_z - 0.5 * pipe_do - 0.05));
+  std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f, %.0f s\n", p.size(), n, dem::coordination_number(bed.soil),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
   checkpoints.done();
-  return {soil.particles, lo, hi};
+  return {p, lo, hi};
 }
 
 struct Peaks {
