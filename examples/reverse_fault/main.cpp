@@ -136,7 +136,7 @@ using BeddingSim = Simulator<DepositionSoil, Pipe, ground::Still>;
 /// The emptied hole is up to a grain's radius wider than the pipe (the grains that reached into it
 /// were removed), and the bed above it falls onto the pipe. In the run's physics that fall takes
 /// 0.4-0.5 s at the run's step (docs/reverse_fault.md, "The start"); in the deposition's it is done
-/// at a step about 40 times as large, so that a run starts on a bed at rest.
+/// at a step 23 (scaled) to 42 (--full) times as large, so that the bed no longer falls onto the pipe in the run.
 dem::Packing build_packing(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto soil = deposition_soil(o);
