@@ -171,12 +171,12 @@ dem::Packing build_packing(const Options& o) {
   // the bed on the pipe, held by its fixed ends, in the deposition's physics (resumed in this phase,
   // the simulator is set up on the cloud and the checkpoint read over it)
   auto bed_soil = deposition_soil(o);
-  bed_soil.particles = soil.particles;
+  bed_soil.particles = std::move(soil.particles);  // the pour is done with them (at --full, 20 MB not copied)
   bed_soil.particles.velocity_mps.setZero();
   bed_soil.particles.spin_radps.setZero();
-  BeddingSim bed(bed_soil);
+  BeddingSim bed(std::move(bed_soil));
   bed.set_ground({}, lo, Vec3(hi.x(), hi.y(), hi.z() + 0.6));
-  bed.set_pipe(pipe_setup(o, bed_soil.law));
+  bed.set_pipe(pipe_setup(o, bed.soil.law));
   bed.prepare();
   examples::PourCheckpoints<BeddingSim> bedding(bed, o.checkpoints, path, bedding_kind);
   std::printf("  the bed on the pipe (held at its ends), in the deposition's physics\n");
@@ -193,7 +193,7 @@ dem::Packing build_packing(const Options& o) {
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
   checkpoints.done();
-  return {p, lo, hi};
+  return {std::move(p), lo, hi};
 }
 
 struct Peaks {
