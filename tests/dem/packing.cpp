@@ -6,7 +6,9 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -182,6 +184,113 @@ void configure(Settling& soil) {
               .friction_coefficient = 0.5, .no_tension = true};
   soil.integrator.coefficient = 0.3;
   soil.warn = [](const std::string&) {};
+}
+
+using Rolled = dem::Soil<contact::LinearSpringDashpot, contact::YadeRolling, integrate::LocalDamping<>>;
+
+/// The largest distance between the particles of equal id in a and b [m].
+double largest_gap_by_id(const dem::ParticleSet& a, const dem::ParticleSet& b, const std::vector<pipedem::id_t>& id_in_b_of_a) {
+  std::vector<Eigen::Index> at(static_cast<std::size_t>(*std::max_element(b.id.begin(), b.id.end())) + 1);
+  for (std::size_t k = 0; k < b.size(); ++k) at[b.id[k]] = static_cast<Eigen::Index>(k);
+  double gap = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    gap = std::max(gap, (a.position_m.col(static_cast<Eigen::Index>(k)) - b.position_m.col(at[id_in_b_of_a[a.id[k]]])).norm());
+  return gap;
+}
+
+TEST_CASE("a bed handed on with its contact springs, in memory or through its packing file, goes on as the soil it came from") {
+  // The reference is the soil itself going on. A soil built on its particles and given its springs
+  // (particle pairs by id, wall contacts by their walls' planes, here with the walls in another
+  // order) must go on the same; one built without them lets go of its friction and rolling springs.
+  Rolled soil;
+  soil.law = {.normal_stiffness_npm = 2e4, .tangential_stiffness_npm = 5e3, .friction_coefficient = 0.5, .no_tension = true};
+  soil.rolling = {.stiffness_coefficient = 1.0, .moment_coefficient = 0.1};
+  soil.integrator.coefficient = 0.3;
+  soil.warn = [](const std::string&) {};
+  const Vec3 lo(0, 0, 0), hi(0.05, 0.05, 0.2);
+  soil.walls = walls::box(lo, hi, 0b011111);
+  dem::CloudSettings s{.lo_m = lo, .hi_m = hi, .solid_fraction = 0.2, .seed = 5};
+  dem::random_cloud(soil.particles, dem::SizeDistribution::uniform_diameter(0.006, 0.01), s);
+  dem::settle(soil, {.max_time_s = 0.6, .kinetic_energy_ratio = 1e-6, .unbalanced_force_ratio = 0.01});
+  // at rest: the velocities zeroed, and the soil's forces evaluated again on them (its springs kept)
+  soil.particles.velocity_mps.setZero();
+  soil.particles.spin_radps.setZero();
+  soil.particles_changed();
+  const dem::ContactSprings springs = soil.contact_springs();
+  REQUIRE(springs.pairs.size() > soil.particles.size());  // a bed: about two or more per grain
+  REQUIRE(springs.walls.size() > 20);
+  const auto handed_on = [&](const dem::ParticleSet& p, const dem::ContactSprings* with) {
+    Rolled b;
+    b.law = soil.law;
+    b.rolling = soil.rolling;
+    b.integrator = soil.integrator;
+    b.warn = soil.warn;
+    b.walls.assign(soil.walls.rbegin(), soil.walls.rend());
+    b.particles = p;
+    if (with) b.adopt_contact_springs(*with);
+    return b;
+  };
+  // through the file: ids become rows (the soil's indices when saved), the pairs' orientation with them
+  const std::string path = "packing_springs.txt";
+  dem::save_packing(path, soil.particles, lo, hi, springs);
+  const dem::Packing file = dem::load_packing(path);
+  std::remove(path.c_str());
+  CHECK(file.springs.pairs.size() == springs.pairs.size());
+  CHECK(file.springs.walls.size() == springs.walls.size());
+  std::vector<pipedem::id_t> same(soil.particles.size() + 1000), row_of_id(same.size());
+  for (std::size_t k = 0; k < same.size(); ++k) same[k] = static_cast<pipedem::id_t>(k);
+  for (std::size_t k = 0; k < soil.particles.size(); ++k) row_of_id[soil.particles.id[k]] = static_cast<pipedem::id_t>(k);
+
+  Rolled given = handed_on(soil.particles, &springs), read = handed_on(file.particles, &file.springs), without = handed_on(soil.particles, nullptr);
+  for (int k = 0; k < 1000; ++k) soil.step(), given.step(), read.step(), without.step();
+  const double r_min = 0.003;
+  const double gap_given = largest_gap_by_id(soil.particles, given.particles, same);
+  const double gap_read = largest_gap_by_id(soil.particles, read.particles, row_of_id);
+  const double gap_without = largest_gap_by_id(soil.particles, without.particles, same);
+  MESSAGE("after 1000 steps, the largest distance from the soil's own grains: with its springs ", gap_given, " m, through its file ",
+          gap_read, " m, without them ", gap_without, " m");
+  CHECK(gap_given < 1e-9 * r_min);
+  CHECK(gap_read < 1e-9 * r_min);
+  CHECK(gap_without > 1e-4 * r_min);  // the control: the springs matter in this bed
+}
+
+TEST_CASE("an adopted wall spring goes to the part of a cut wall under its particle; a malformed springs section is refused") {
+  dem::Soil<contact::LinearSpringDashpot, none, integrate::VelocityVerlet, search::BruteForce> soil;
+  soil.law = {.normal_stiffness_npm = 2e4, .tangential_stiffness_npm = 5e3, .friction_coefficient = 0.5};
+  // the floor z = 0 in two parts, x < 0.5 and x > 0.5 (a fault's cut), and a wall elsewhere
+  soil.walls = {walls::Wall::plane(Vec3(0, 0, 1), Vec3(0, 0, -1)),
+                walls::Wall::rectangle(Vec3(0.25, 0.5, 0), Vec3::UnitZ(), Vec3::UnitX(), 0.25, 0.5),
+                walls::Wall::rectangle(Vec3(0.75, 0.5, 0), Vec3::UnitZ(), Vec3::UnitX(), 0.25, 0.5)};
+  soil.particles.add(Vec3(0.75, 0.5, 0.0099), 0.01, 2650.0);
+  soil.particles.add(Vec3(0.2, 0.5, 0.0099), 0.01, 2650.0);
+  dem::ContactSprings springs;
+  springs.walls = {{0, Vec3::UnitZ(), Vec3(0.1, 0.2, 0.0), Vec3(1e-6, 2e-6, 0), Vec3::Zero()},
+                   {1, Vec3::UnitZ(), Vec3(0.9, 0.2, 0.0), Vec3(3e-6, 0, 0), Vec3::Zero()},
+                   {1, Vec3::UnitZ(), Vec3(0.0, 0.0, 0.5), Vec3(5e-6, 0, 0), Vec3::Zero()}};  // no wall in that plane
+  soil.adopt_contact_springs(springs);
+  soil.prepare();
+  const auto& w = soil.wall_contacts();
+  std::map<std::pair<index_t, index_t>, Vec3> spring_of;
+  for (std::size_t q = 0; q < w.size(); ++q) spring_of[{soil.particles.id[w.pairs[q].i], w.pairs[q].j}] = w.history[q].spring_m;
+  REQUIRE(spring_of.count({0, 2}) == 1);
+  REQUIRE(spring_of.count({1, 1}) == 1);
+  CHECK(spring_of[{0, 2}] == Vec3(1e-6, 2e-6, 0));  // at rest: the increment v_t dt is zero
+  CHECK(spring_of[{1, 1}] == Vec3(3e-6, 0, 0));
+  for (const char* bad : {"pipedem-packing 2\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n1 0 0 0.1 1 0\n",  // no contacts section
+                          "pipedem-packing 2\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n1 0 0 0.1 1 0\ncontacts 1\n1 0 0 0 0 0 0 0\nwall_contacts 0\n",
+                          "pipedem-packing 2\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n1 0 0 0.1 1 0\ncontacts 1\n0 2 0 0 0 0 0 0\nwall_contacts 0\n",
+                          "pipedem-packing 2\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n1 0 0 0.1 1 0\ncontacts 1\n0 1 nan 0 0 0 0 0\nwall_contacts 0\n",
+                          "pipedem-packing 2\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n1 0 0 0.1 1 0\ncontacts 0\nwall_contacts 1\n0 0 0 2 0 0 0 0 0 0 0 0 0\n"}) {
+    std::istringstream in(bad);
+    CHECK_THROWS_AS(dem::parse_packing(in), input_error);
+  }
+  std::istringstream ok("pipedem-packing 2\nbox 0 0 0 1 1 1\ncount 2\n0 0 0 0.1 1 0\n1 0 0 0.1 1 0\ncontacts 1\n0 1 1 2 3 4 5 6\nwall_contacts 1\n1 0 0 1 0 0 0 7 8 9 0 0 0\n");
+  const auto p = dem::parse_packing(ok);
+  REQUIRE(p.springs.pairs.size() == 1);
+  CHECK(p.springs.pairs[0].b == 1);
+  CHECK(p.springs.pairs[0].rolling_rad == Vec3(4, 5, 6));
+  REQUIRE(p.springs.walls.size() == 1);
+  CHECK(p.springs.walls[0].spring_m == Vec3(7, 8, 9));
 }
 
 TEST_CASE("deposition comes to rest at the porosity of a random loose packing" * doctest::test_suite("slow")) {

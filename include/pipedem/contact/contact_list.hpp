@@ -4,6 +4,8 @@
 /// rebuilds by permanent keys, and a gather table for a deterministic per-particle sum.
 #include <algorithm>
 #include <cstdint>
+#include <numeric>
+#include <utility>
 #include <vector>
 
 #include "pipedem/core/types.hpp"
@@ -78,6 +80,20 @@ struct ContactList {
     history.swap(new_history_);
     by_key_.swap(new_by_key_);
     build_gather(n_particles, j_is_particle);
+  }
+
+  /// \brief Start from `keys` and their histories (another soil's springs, say), for the next
+  /// rebuild to keep where the pairs are candidates then. Until that rebuild the list holds no pairs.
+  void adopt(std::vector<std::uint64_t> adopted_keys, std::vector<History> histories) {
+    pairs.clear();
+    keys = std::move(adopted_keys);
+    history = std::move(histories);
+    by_key_.resize(keys.size());
+    std::iota(by_key_.begin(), by_key_.end(), 0u);
+    std::stable_sort(by_key_.begin(), by_key_.end(), [&](std::uint32_t x, std::uint32_t y) { return keys[x] < keys[y]; });
+    gather_offsets.clear();
+    gather_entries.clear();
+    largest_gap = 0;
   }
 
   /// Re-point pairs at new indices after the particles were permuted (new index of old index k is

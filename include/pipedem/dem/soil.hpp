@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "pipedem/contact/concepts.hpp"
@@ -22,6 +23,7 @@
 #include "pipedem/core/conventions.hpp"
 #include "pipedem/core/errors.hpp"
 #include "pipedem/core/none.hpp"
+#include "pipedem/dem/contact_springs.hpp"
 #include "pipedem/dem/energy_budget.hpp"
 #include "pipedem/dem/particle_set.hpp"
 #include "pipedem/integrate/concepts.hpp"
@@ -244,6 +246,7 @@ class Soil {
     wall_reference_.assign(walls.size(), Vec3::Zero());
     prepared_size_ = particles.size();
     prepared_ = true;
+    if (!adopted_walls_.empty()) adopt_wall_contacts();
     rebuild();
     if constexpr (tracks_energy) energy_.sums = EnergyBudget{};
     compute_forces<false>(0.5 * time_step.time_step_s);  // the first forces act in one half kick only
@@ -412,6 +415,50 @@ class Soil {
     balance_thread_ranges();  // for the lists read (not stored: they follow from them; writing, the same again)
   }
   const contact_list_type& wall_contacts() const { return wp_; }
+
+  /// \brief The springs of the contacts that hold any (dem::ContactSprings: by particle id, the
+  /// walls by their planes), for a packing to keep (dem::save_packing).
+  ContactSprings contact_springs() const {
+    ContactSprings out;
+    const auto rolling_of = [](const History& h) {
+      if constexpr (requires { h.rolling.angle_rad; }) return Vec3(h.rolling.angle_rad);
+      else return Vec3(Vec3::Zero());
+    };
+    const auto holds = [&](const History& h) { return h.spring_m.squaredNorm() > 0.0 || rolling_of(h).squaredNorm() > 0.0; };
+    for (std::size_t q = 0; q < pp_.size(); ++q) {
+      const History& h = pp_.history[q];
+      if (!holds(h)) continue;
+      const auto [i, j] = pp_.pairs[q];  // oriented by id (rebuild): a < b
+      out.pairs.push_back({particles.id[i], particles.id[j], h.spring_m, rolling_of(h)});
+    }
+    for (std::size_t q = 0; q < wp_.size(); ++q) {
+      const History& h = wp_.history[q];
+      if (!holds(h)) continue;
+      const auto [i, w] = wp_.pairs[q];
+      out.walls.push_back({particles.id[i], walls[w].normal, walls[w].point_m, h.spring_m, rolling_of(h)});
+    }
+    return out;
+  }
+
+  /// \brief Start from `springs` (another soil's contact_springs(), a packing's, over the same
+  /// particle ids): the pairs that are candidates at the next prepare keep them instead of starting
+  /// from zero. A wall contact goes to the wall in its wall's plane that its particle touches then
+  /// (a floor cut in two by a fault: the piece under it) and is left out where there is none. The
+  /// rolling angles are left out in a soil without a rolling model; cohesive bonds and the energy
+  /// account's memory are not carried (they start afresh, as in a new contact).
+  void adopt_contact_springs(const ContactSprings& springs) {
+    std::vector<std::uint64_t> keys;
+    std::vector<History> histories;
+    for (const PairSpring& s : springs.pairs) {
+      if (s.a == s.b) throw input_error("contact_springs.pairs (a == b)", static_cast<double>(s.a), "two different particle ids");
+      const bool flip = s.a > s.b;  // the pair is oriented by id: the springs of b against a
+      keys.push_back(flip ? contact::pair_key(s.b, s.a) : contact::pair_key(s.a, s.b));
+      histories.push_back(history_of(flip ? Vec3(-s.spring_m) : s.spring_m, flip ? Vec3(-s.rolling_rad) : s.rolling_rad));
+    }
+    pp_.adopt(std::move(keys), std::move(histories));
+    adopted_walls_ = springs.walls;  // matched at the prepare, when this soil's walls are set (a simulator sets them there)
+    prepared_ = false;
+  }
 
   /// \brief The force the grains put on `walls[w]` at the last force evaluation [N]: minus the sum
   /// of its contacts' forces on them, in contact order (the same bits for any thread count). A
@@ -651,6 +698,39 @@ class Soil {
       d.hi_m = periodic.hi_m;
     }
     return d;
+  }
+
+  /// adopt_contact_springs' wall contacts, each to the wall in its old wall's plane that its
+  /// particle touches now, or left out.
+  void adopt_wall_contacts() {
+    std::unordered_map<id_t, index_t> index_of_id;
+    for (index_t i = 0; i < particles.size(); ++i) index_of_id.emplace(particles.id[i], i);
+    std::vector<std::uint64_t> keys;
+    std::vector<History> histories;
+    for (const WallSpring& s : adopted_walls_) {
+      const auto at = index_of_id.find(s.particle);
+      if (at == index_of_id.end()) continue;
+      const auto i = static_cast<Eigen::Index>(at->second);
+      for (std::size_t k = 0; k < walls.size(); ++k) {
+        const walls::Wall& w = walls[k];
+        const bool same_plane = w.normal.dot(s.wall_normal) > 1.0 - 1e-12 && std::abs(w.normal.dot(w.point_m - s.wall_point_m)) < 1e-9;
+        if (same_plane && w.touch(particles.position_m.col(i), particles.radius_m[i]).overlap_m > 0.0) {
+          keys.push_back(contact::pair_key(s.particle, static_cast<id_t>(k)));
+          histories.push_back(history_of(s.spring_m, s.rolling_rad));
+          break;
+        }
+      }
+    }
+    wp_.adopt(std::move(keys), std::move(histories));
+    adopted_walls_.clear();
+  }
+  /// A contact's history with these springs (the rolling angle left out without a rolling model
+  /// that keeps one).
+  static History history_of(const Vec3& spring_m, [[maybe_unused]] const Vec3& rolling_rad) {
+    History h;
+    h.spring_m = spring_m;
+    if constexpr (requires { h.rolling.angle_rad; }) h.rolling.angle_rad = rolling_rad;
+    return h;
   }
 
   void rebuild() {
@@ -1408,6 +1488,7 @@ class Soil {
   }
 
   bool prepared_ = false;
+  std::vector<WallSpring> adopted_walls_;  ///< adopt_contact_springs' wall contacts, for the next prepare to match
   std::size_t prepared_size_ = 0;
   std::size_t steps_ = 0, rebuilds_ = 0;
   double time_s_ = 0.0;

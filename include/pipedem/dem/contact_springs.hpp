@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// \brief A bed's contact springs apart from any soil type: what a packing keeps so that a soil
+/// built on it starts with the springs that held it at rest (dem::Soil::contact_springs and
+/// adopt_contact_springs, dem::save_packing). Without them every contact of a bed read back starts
+/// with no tangential force, the grains that friction held slip, and a bed at rest sets itself
+/// moving (docs/reverse_fault.md, "The start").
+#include <vector>
+
+#include "pipedem/core/types.hpp"
+
+namespace pipedem::dem {
+
+/// One particle pair's springs: the particles' ids (a < b), the tangential spring's elongation of a
+/// against b [m] and the rolling spring's angle [rad] (zero without a rolling model).
+struct PairSpring {
+  id_t a = 0, b = 0;
+  Vec3 spring_m = Vec3::Zero(), rolling_rad = Vec3::Zero();
+};
+
+/// One particle-wall contact's springs, its wall by its plane: the unit normal into the soil and a
+/// point of the plane (a wall cut into parts, a faulted floor, keeps each contact on the part under
+/// its particle).
+struct WallSpring {
+  id_t particle = 0;
+  Vec3 wall_normal = Vec3::UnitZ(), wall_point_m = Vec3::Zero();
+  Vec3 spring_m = Vec3::Zero(), rolling_rad = Vec3::Zero();
+};
+
+struct ContactSprings {
+  std::vector<PairSpring> pairs;
+  std::vector<WallSpring> walls;
+  bool empty() const { return pairs.empty() && walls.empty(); }
+};
+
+}  // namespace pipedem::dem
