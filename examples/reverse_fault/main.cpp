@@ -50,6 +50,7 @@
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
+#include "../common/pipe_shape.hpp"
 
 
 namespace {
@@ -191,9 +192,13 @@ dem::Packing build_packing(const Options& o) {
   const double n = dem::porosity(p, Vec3(lo.x() + 0.1, lo.y() + 0.1, 0.1), Vec3(hi.x() - 0.1, hi.y() - 0.1, pipe_z - 0.5 * pipe_do - 0.05));
   std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f, %.0f s\n", p.size(), n, dem::coordination_number(bed.soil),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  dem::save_packing(o.out + "/packing.txt", p, lo, hi);
+  // the springs that hold the bed at rest go with it: without them every contact starts with no
+  // tangential force, and the bed sets itself moving (docs/reverse_fault.md, "The start")
+  const std::string file = o.out + "/packing.txt";
+  dem::save_packing(file, p, lo, hi, bed.soil.contact_springs());
+  examples::save_pipe_shape(examples::pipe_shape_path(file), bed.pipe().displacements());  // the pipe as the bed bent it
   checkpoints.done();
-  return {std::move(p), lo, hi};
+  return dem::load_packing(file);  // as a run with --packing reads it: the same bits either way
 }
 
 struct Peaks {
@@ -246,17 +251,21 @@ struct DipResult {
   int exit_code = 0;
 };
 
-/// One dip: the packing around the pipe, the fault at mid-length through the pipe axis.
-DipResult run_dip(const Options& o, const dem::Packing& packing, double dip) {
+/// One dip: the packing around the pipe (bent as `pipe_shape` says, if given), the fault at
+/// mid-length through the pipe axis.
+DipResult run_dip(const Options& o, const dem::Packing& packing, const std::optional<Eigen::VectorXd>& pipe_shape, double dip) {
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
+  soil.adopt_contact_springs(packing.springs);  // none in a packing file of version 1
   const double pipe_z = o.height_m - o.burial_m;
   const double x_f = 0.5 * o.length_m;
   // the start at the latest; examples::bed_in moves it earlier once the bed is at rest
   const ground::DipSlip fault{x_f, pipe_z, dip, ground::Sense::reverse, ground::Ramp{1.0, o.offsets_m.back(), o.settle_max_s}};
   Sim sim(soil);
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.6));
-  sim.set_pipe(pipe_setup(o, paper_law()));
+  auto setup = pipe_setup(o, paper_law());
+  if (pipe_shape) setup.start_displacements = *pipe_shape;
+  sim.set_pipe(setup);
   sim.prepare();
   const int elements = pipe_elements(o.length_m);
   std::printf("dip %.0f deg: %zu grains, pipe %d elements of %.2f m at depth %.2f m, dt %.3g s (%.2f of the limit), pipe every %d steps\n",
@@ -373,14 +382,24 @@ int main(int argc, char** argv) {
     if (o.dry_run) return 0;
     std::map<double, std::map<double, Peaks>> result;
     dem::Packing packing;
+    std::optional<Eigen::VectorXd> pipe_shape;
     if (o.report) {
       std::printf("the key numbers of earlier runs, from their profiles in %s\n", o.out.c_str());
       for (double dip : o.dips)
         for (double off : o.offsets_m) result[dip][off] = profile_peaks(profile_path(o, dip, off));
     } else {
       packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
+      // the pipe as the packing's bed left it (a packing from before 2026-12-25 has none: straight)
+      const std::string shape_file = examples::pipe_shape_path(o.packing.empty() ? o.out + "/packing.txt" : o.packing);
+      pipe_shape = examples::load_pipe_shape(shape_file, pipe_elements(o.length_m) + 1);
+      if (pipe_shape)
+        std::printf("the pipe starts bent as the bed left it (%s: largest displacement %.3g m), the grains with %zu contact springs\n",
+                    shape_file.c_str(), pipe_shape->cwiseAbs().maxCoeff(), packing.springs.pairs.size() + packing.springs.walls.size());
+      else
+        std::printf("the pipe starts straight (no %s), the grains with %zu contact springs\n", shape_file.c_str(),
+                    packing.springs.pairs.size() + packing.springs.walls.size());
       for (double dip : o.dips) {
-        auto r = run_dip(o, packing, dip);
+        auto r = run_dip(o, packing, pipe_shape, dip);
         if (r.exit_code != 0) return r.exit_code;
         result[dip] = std::move(r.by_offset);
       }
@@ -423,7 +442,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(fine.out);
       std::vector<examples::ErrorRow> rows;
       for (double dip : o.dips) {
-        const auto fine_run = run_dip(fine, packing, dip);
+        const auto fine_run = run_dip(fine, packing, pipe_shape, dip);
         if (fine_run.exit_code != 0) return fine_run.exit_code;
         const auto& finer = fine_run.by_offset;
         for (const auto& [off, p] : result[dip]) {

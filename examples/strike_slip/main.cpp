@@ -59,6 +59,7 @@
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
+#include "../common/pipe_shape.hpp"
 
 
 namespace {
@@ -220,6 +221,7 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   using Sim = Simulator<SoilT, PipeT, ground::StrikeSlip>;
   SoilT soil = make_soil<SoilT>(o);
   soil.particles = packing.particles;
+  soil.adopt_contact_springs(packing.springs);  // a bedded packing's (bed_in); none in its pour's packing.txt
   soil.time_step.recommended_fraction = o.dt_fraction;  // the step taken when none is given
   const double settle_s = 0.05, x_f = 0.5 * o.length_m;
   // the offset is of the +x block relative to the -x one; each moves half of it (paper: both halves at 5 cm/s)
@@ -235,6 +237,9 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
   typename Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(o), {}};
   setup.beam_every = o.beam_every;
+  // a bedded packing (bed_in) keeps the pipe as its bed bent it; the pour's packing has none
+  if (!o.packing.empty())
+    if (auto shape = examples::load_pipe_shape(examples::pipe_shape_path(o.packing), elements + 1)) setup.start_displacements = std::move(*shape);
   sim.set_pipe(setup);
   sim.prepare();
   examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");

@@ -57,6 +57,9 @@ struct PipeSetup {
   /// Not in the energy account (0 in a soil that tracks energy). Undamped: the pipe's Rayleigh
   /// damping must hold its ringing (tests/coupling/pipe_contacts.cpp, "a pipe on the floor wall").
   double wall_stiffness_npm = 0.0;
+  /// The pipe's shape at the start (6 per node, a pipe's displacements()): empty, straight; else the
+  /// pipe starts at rest bent so (beam::Pipe::start_deflected), as a bed left it.
+  Eigen::VectorXd start_displacements{};
 };
 
 /// \brief A coupled scene's energy account [J] (Simulator::energy(), a soil with dem::TrackEnergy).
@@ -405,6 +408,7 @@ class Simulator {
       check_pipe_inside_particles(s.model);
       beam::Model held = hold_pipe_ends(s.model, ground_, s.ends);
       pipe_.emplace(held, s.material, s.solver, soil.time_s());  // a soil after its pour has its clock running
+      if (s.start_displacements.size() > 0) pipe_->start_deflected(s.start_displacements);
       contacts_.law = s.surface_law;
       contacts_.rolling = s.surface_rolling;
       contacts_.prepare();

@@ -120,6 +120,52 @@ TEST_CASE("Newmark pipe, corotational: a small vibration is the small-displaceme
   CHECK(worst / peak < 1e-4);
 }
 
+TEST_CASE("a pipe started bent in its static shape under its load stays there; started straight, it swings") {
+  // A fixed-fixed span under a uniform load q (consistent nodal loads): the static solver's shape,
+  // whose midspan deflection is q L^4 / (384 EI) (exact at the nodes of Hermite elements), is the
+  // rest state of the dynamic pipe under the same load. Started in it, the Newmark pipe stays
+  // (a bed's pipe handed on, beam::Pipe::start_deflected); started straight, it swings about it.
+  const double l = 2.4, q = 2e3, sy = 2.41e8;
+  const BilinearSteel mat{2.0e11, 1.4e9, sy, -sy, 7850};
+  const int elements = 20;
+  auto m = Model::straight(Vec3::Zero(), Vec3(l, 0, 0), elements, tube, steel);
+  m.fix(0);
+  m.fix(elements);
+  const auto n = static_cast<Eigen::Index>(m.dofs());
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  const double le = l / elements;
+  for (int e = 0; e < elements; ++e) {
+    f[Model::dof(e, 2)] -= 0.5 * q * le, f[Model::dof(e + 1, 2)] -= 0.5 * q * le;
+    f[Model::dof(e, 4)] += q * le * le / 12, f[Model::dof(e + 1, 4)] -= q * le * le / 12;  // -q along z: M_y = +-q l^2 / 12
+  }
+  Pipe<EulerBernoulli, BilinearSteel, Corotational, Static> statics(m, mat);
+  statics.advance(1.0, f);
+  const Eigen::VectorXd rest = statics.displacements();
+  const double mid = rest[Model::dof(elements / 2, 2)], analytic = -q * l * l * l * l / (384 * 2.0e11 * tube.second_moment_m4());
+  CAPTURE(mid);
+  CAPTURE(analytic);
+  CHECK(mid == doctest::Approx(analytic).epsilon(0.02));  // the fibres' EI, 16 x 4 of them, within 2 %
+  const double dt = 2e-4, alpha = 1.631, beta = 0.1083e-3;  // paper 000's Rayleigh coefficients
+  Pipe<EulerBernoulli, BilinearSteel, Corotational, Newmark> bent(m, mat, Newmark{0.5, 0.25, alpha, beta}),
+      straight(m, mat, Newmark{0.5, 0.25, alpha, beta});
+  bent.start_deflected(rest);
+  double drift_bent = 0, drift_straight = 0;
+  for (int step = 0; step < 200; ++step) {
+    bent.advance(dt, f);
+    straight.advance(dt, f);
+    drift_bent = std::max(drift_bent, (bent.displacements() - rest).cwiseAbs().maxCoeff());
+    drift_straight = std::max(drift_straight, (straight.displacements() - rest).cwiseAbs().maxCoeff());
+  }
+  MESSAGE("largest distance from the static shape over 200 steps: started bent " << drift_bent << " m, started straight " << drift_straight
+                                                                                 << " m (midspan " << mid << " m)");
+  CHECK(drift_bent < 1e-6 * std::abs(mid));
+  CHECK(drift_straight > 0.5 * std::abs(mid));  // the control
+  Eigen::VectorXd wrong = rest;
+  wrong[Model::dof(0, 2)] = 1e-3;  // a fixed DOF away from its prescribed value
+  CHECK_THROWS_AS(bent.start_deflected(wrong), input_error);
+  CHECK_THROWS_AS(bent.start_deflected(Eigen::VectorXd::Zero(6)), input_error);
+}
+
 TEST_CASE("central-difference pipe: the linear explicit trajectory, and a step above the limit refused") {
   auto m = cantilever(10);
   m.fix(10);

@@ -137,6 +137,29 @@ class Pipe {
   const Mat3& node_rotation(index_t n) const { return rotation_[n]; }
   const element_type& element(std::size_t e) const { return elements_[e]; }
   const Model& model() const { return model_; }
+  /// \brief Start at rest in the shape `u0` (6 per node, as displacements() gives them): a pipe
+  /// brought to rest under its loads elsewhere (a bed settled on it and saved), so that it does not
+  /// start straight under the loads that bent it. The nodal triads turn by its rotations, the
+  /// elements take the state it strains them to (elastic: a plastic history is not rebuilt),
+  /// velocities and accelerations are zero. The prescribed DOFs must hold their values now.
+  void start_deflected(const Eigen::VectorXd& u0) {
+    if (u0.size() != u_.size()) throw input_error("pipe start displacements (size)", static_cast<double>(u0.size()), "6 per node: the size of displacements()");
+    if (!u0.allFinite()) throw input_error("pipe start displacements", "not finite", "finite displacements and rotations");
+    for (const auto& p : model_.prescribed) {
+      const auto g = Model::dof(p.node, p.dof);
+      if (std::abs(u0[g] - p.at(time_)) > 1e-9 * (1.0 + std::abs(u0[g])))
+        throw input_error("pipe start displacement of prescribed DOF " + std::to_string(g), u0[g], "its prescribed value now, " + std::to_string(p.at(time_)));
+    }
+    u_.setZero();
+    rotation_.assign(model_.nodes(), Mat3::Identity());
+    apply(u_, rotation_, u0);
+    assemble(u_, rotation_, f_int_, k_);
+    for (auto& e : elements_) e.commit();
+    committed_f_int_ = f_int_;
+    v_.setZero();
+    a_.setZero();
+  }
+
   /// \brief New histories for the prescribed DOFs: the same DOFs in the same order (the solver's
   /// partition is kept), each giving the value it holds now. For a ground whose start is decided
   /// during the run (Simulator::start_ground_at).
