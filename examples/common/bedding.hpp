@@ -5,7 +5,7 @@
 // (docs/reverse_fault.md, "The start"). bed_in() lets the scene lie still, at least `min_s`, until
 // it is at rest, and at most until the ground's start as built; then it moves that start to now
 // (Simulator::start_ground_at) and writes the grains, with their contact springs, as a packing that
-// starts at rest, and the pipe's shape beside it (pipe_shape.hpp).
+// starts at rest, and the pipe's shape and its contacts' springs beside it (coupling/pipe_start.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -13,8 +13,6 @@
 #include <string>
 
 #include <pipedem/pipedem.hpp>
-
-#include "pipe_shape.hpp"
 
 namespace examples {
 
@@ -39,7 +37,9 @@ void bed_in(Sim& sim, double min_s, const Observe& observe, std::size_t every, c
     if (sim.time_s() >= min_s - half_step && ke < 1e-4 && unbalanced < 0.02) {
       if (still()) sim.start_ground_at(sim.time_s());
       pipedem::dem::save_packing(bedded_path, sim.soil.particles, lo_m, hi_m, sim.soil.contact_springs());  // with the springs that hold it
-      if constexpr (Sim::has_pipe) save_pipe_shape(pipe_shape_path(bedded_path), sim.pipe().displacements());  // and the pipe as it bent it
+      if constexpr (Sim::has_pipe)  // and the pipe as it bent it, with its contacts' springs
+        pipedem::coupling::save_pipe_start(pipedem::coupling::pipe_start_path(bedded_path),
+                                           {sim.pipe().displacements(), sim.pipe_contacts().springs()}, sim.soil.particles);
       std::printf("\n  the ground sets off at t = %.3f s, the bed at rest (its grains: %s)\n", sim.time_s(), bedded_path.c_str());
       return;
     }

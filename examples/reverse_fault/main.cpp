@@ -50,7 +50,6 @@
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
-#include "../common/pipe_shape.hpp"
 
 
 namespace {
@@ -196,7 +195,7 @@ dem::Packing build_packing(const Options& o) {
   // tangential force, and the bed sets itself moving (docs/reverse_fault.md, "The start")
   const std::string file = o.out + "/packing.txt";
   dem::save_packing(file, p, lo, hi, bed.soil.contact_springs());
-  examples::save_pipe_shape(examples::pipe_shape_path(file), bed.pipe().displacements());  // the pipe as the bed bent it
+  coupling::save_pipe_start(coupling::pipe_start_path(file), {bed.pipe().displacements(), bed.pipe_contacts().springs()}, p);  // the pipe as the bed bent it
   checkpoints.done();
   return dem::load_packing(file);  // as a run with --packing reads it: the same bits either way
 }
@@ -251,9 +250,9 @@ struct DipResult {
   int exit_code = 0;
 };
 
-/// One dip: the packing around the pipe (bent as `pipe_shape` says, if given), the fault at
-/// mid-length through the pipe axis.
-DipResult run_dip(const Options& o, const dem::Packing& packing, const std::optional<Eigen::VectorXd>& pipe_shape, double dip) {
+/// One dip: the packing around the pipe (started as `pipe_start` says, if given: bent as the bed
+/// left it, its contacts with their springs), the fault at mid-length through the pipe axis.
+DipResult run_dip(const Options& o, const dem::Packing& packing, const std::optional<coupling::PipeStart>& pipe_start, double dip) {
   Soil soil = make_soil(o);
   soil.particles = packing.particles;
   soil.adopt_contact_springs(packing.springs);  // none in a packing file of version 1
@@ -264,7 +263,7 @@ DipResult run_dip(const Options& o, const dem::Packing& packing, const std::opti
   Sim sim(soil);
   sim.set_ground(fault, packing.lo_m, Vec3(packing.hi_m.x(), packing.hi_m.y(), packing.hi_m.z() + 0.6));
   auto setup = pipe_setup(o, paper_law());
-  if (pipe_shape) setup.start_displacements = *pipe_shape;
+  if (pipe_start) setup.start = *pipe_start;
   sim.set_pipe(setup);
   sim.prepare();
   const int elements = pipe_elements(o.length_m);
@@ -382,7 +381,7 @@ int main(int argc, char** argv) {
     if (o.dry_run) return 0;
     std::map<double, std::map<double, Peaks>> result;
     dem::Packing packing;
-    std::optional<Eigen::VectorXd> pipe_shape;
+    std::optional<coupling::PipeStart> pipe_start;
     if (o.report) {
       std::printf("the key numbers of earlier runs, from their profiles in %s\n", o.out.c_str());
       for (double dip : o.dips)
@@ -390,16 +389,18 @@ int main(int argc, char** argv) {
     } else {
       packing = o.packing.empty() ? build_packing(o) : dem::load_packing(o.packing);
       // the pipe as the packing's bed left it (a packing from before 2026-12-25 has none: straight)
-      const std::string shape_file = examples::pipe_shape_path(o.packing.empty() ? o.out + "/packing.txt" : o.packing);
-      pipe_shape = examples::load_pipe_shape(shape_file, pipe_elements(o.length_m) + 1);
-      if (pipe_shape)
-        std::printf("the pipe starts bent as the bed left it (%s: largest displacement %.3g m), the grains with %zu contact springs\n",
-                    shape_file.c_str(), pipe_shape->cwiseAbs().maxCoeff(), packing.springs.pairs.size() + packing.springs.walls.size());
+      const std::string shape_file = coupling::pipe_start_path(o.packing.empty() ? o.out + "/packing.txt" : o.packing);
+      pipe_start = coupling::load_pipe_start(shape_file, pipe_elements(o.length_m) + 1, packing.particles.size());
+      if (pipe_start)
+        std::printf("the pipe starts bent as the bed left it (%s: largest displacement %.3g m, %zu pipe contact springs), the grains with %zu "
+                    "contact springs\n",
+                    shape_file.c_str(), pipe_start->displacements.cwiseAbs().maxCoeff(), pipe_start->contact_springs.size(),
+                    packing.springs.pairs.size() + packing.springs.walls.size());
       else
         std::printf("the pipe starts straight (no %s), the grains with %zu contact springs\n", shape_file.c_str(),
                     packing.springs.pairs.size() + packing.springs.walls.size());
       for (double dip : o.dips) {
-        auto r = run_dip(o, packing, pipe_shape, dip);
+        auto r = run_dip(o, packing, pipe_start, dip);
         if (r.exit_code != 0) return r.exit_code;
         result[dip] = std::move(r.by_offset);
       }
@@ -442,7 +443,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(fine.out);
       std::vector<examples::ErrorRow> rows;
       for (double dip : o.dips) {
-        const auto fine_run = run_dip(fine, packing, pipe_shape, dip);
+        const auto fine_run = run_dip(fine, packing, pipe_start, dip);
         if (fine_run.exit_code != 0) return fine_run.exit_code;
         const auto& finer = fine_run.by_offset;
         for (const auto& [off, p] : result[dip]) {

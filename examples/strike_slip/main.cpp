@@ -59,7 +59,6 @@
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
-#include "../common/pipe_shape.hpp"
 
 
 namespace {
@@ -237,9 +236,9 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   // forms a damping matrix but gives no values); no rolling moment at the pipe's surface
   typename Sim::Setup setup{model, material, beam::Newmark{0.5, 0.25, 0.0, 2e-4}, {PipeEnd::fixed, PipeEnd::fixed}, paper_law(o), {}};
   setup.beam_every = o.beam_every;
-  // a bedded packing (bed_in) keeps the pipe as its bed bent it; the pour's packing has none
+  // a bedded packing (bed_in) keeps the pipe as its bed bent it, with its contacts' springs; the pour's packing has none
   if (!o.packing.empty())
-    if (auto shape = examples::load_pipe_shape(examples::pipe_shape_path(o.packing), elements + 1)) setup.start_displacements = std::move(*shape);
+    if (auto start = coupling::load_pipe_start(coupling::pipe_start_path(o.packing), elements + 1, packing.particles.size())) setup.start = std::move(*start);
   sim.set_pipe(setup);
   sim.prepare();
   examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");

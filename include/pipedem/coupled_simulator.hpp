@@ -57,9 +57,10 @@ struct PipeSetup {
   /// Not in the energy account (0 in a soil that tracks energy). Undamped: the pipe's Rayleigh
   /// damping must hold its ringing (tests/coupling/pipe_contacts.cpp, "a pipe on the floor wall").
   double wall_stiffness_npm = 0.0;
-  /// The pipe's shape at the start (6 per node, a pipe's displacements()): empty, straight; else the
-  /// pipe starts at rest bent so (beam::Pipe::start_deflected), as a bed left it.
-  Eigen::VectorXd start_displacements{};
+  /// How the pipe starts (coupling/pipe_start.hpp): its shape (6 per node, a pipe's
+  /// displacements(); empty: straight; else at rest bent so, beam::Pipe::start_deflected) and its
+  /// contacts' springs (by particle id and element; empty: from zero), as a bed left them.
+  coupling::PipeStart start{};
 };
 
 /// \brief A coupled scene's energy account [J] (Simulator::energy(), a soil with dem::TrackEnergy).
@@ -408,11 +409,12 @@ class Simulator {
       check_pipe_inside_particles(s.model);
       beam::Model held = hold_pipe_ends(s.model, ground_, s.ends);
       pipe_.emplace(held, s.material, s.solver, soil.time_s());  // a soil after its pour has its clock running
-      if (s.start_displacements.size() > 0) pipe_->start_deflected(s.start_displacements);
+      if (s.start.displacements.size() > 0) pipe_->start_deflected(s.start.displacements);
       contacts_.law = s.surface_law;
       contacts_.rolling = s.surface_rolling;
       contacts_.prepare();
       contacts_.set_elements(s.model.elements.size());
+      if (!s.start.contact_springs.empty()) contacts_.adopt_springs(s.start.contact_springs, s.model.elements.size());
       state_.elements = s.model.elements;
       state_.end_tangent.assign(s.model.elements.size(), {Vec3::Zero(), Vec3::Zero()});
       state_.radius_m = 0.5 * s.model.section.outer_diameter_m;

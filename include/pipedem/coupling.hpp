@@ -4,4 +4,5 @@
 #include "pipedem/coupling/load_transfer.hpp"
 #include "pipedem/coupling/pipe_contacts.hpp"
 #include "pipedem/coupling/pipe_loads_csv.hpp"
+#include "pipedem/coupling/pipe_start.hpp"
 #include "pipedem/coupling/pipe_state.hpp"

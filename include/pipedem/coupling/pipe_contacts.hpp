@@ -16,6 +16,7 @@
 #include "pipedem/contact/rolling_resistance.hpp"
 #include "pipedem/core/none.hpp"
 #include "pipedem/coupling/load_transfer.hpp"
+#include "pipedem/coupling/pipe_start.hpp"
 #include "pipedem/coupling/pipe_state.hpp"
 #include "pipedem/dem/energy_budget.hpp"
 #include "pipedem/dem/particle_set.hpp"
@@ -182,6 +183,48 @@ class PipeContacts {
   }
 
   const std::vector<Contact>& contacts() const { return list_; }
+
+  /// The springs of the contacts touching at the last evaluation that hold any, by particle id and
+  /// element (a bed's, for PipeStart: the pipe contacts as dem::Soil::contact_springs() the grains').
+  std::vector<PipeSpring> springs() const {
+    std::vector<PipeSpring> out;
+    for (const auto& c : list_) {
+      if (!c.touching) continue;
+      PipeSpring s{c.particle_id, c.element, c.history.spring_m, Vec3::Zero()};
+      if constexpr (requires { c.history.rolling.angle_rad; }) s.rolling_rad = c.history.rolling.angle_rad;
+      if (s.spring_m.squaredNorm() > 0.0 || s.rolling_rad.squaredNorm() > 0.0) out.push_back(s);
+    }
+    return out;
+  }
+
+  /// \brief Start from `springs` (another scene's springs(), over the same particle ids and pipe
+  /// elements): the pairs that are candidates at the next rebuild keep them, as touching, instead of
+  /// starting from zero. The rolling angles are left out without a rolling model; the energy
+  /// account's memory is not carried. Throws input_error on a pair given twice or an element
+  /// outside [0, `elements`).
+  void adopt_springs(const std::vector<PipeSpring>& springs, std::size_t elements) {
+    list_.clear();
+    for (const PipeSpring& s : springs) {
+      if (s.element >= elements) throw input_error("pipe contact spring element", static_cast<double>(s.element), "[0, " + std::to_string(elements) + "), the pipe's elements");
+      if (!s.spring_m.allFinite() || !s.rolling_rad.allFinite()) throw input_error("pipe contact spring", "not finite", "finite springs");
+      Contact c{s.particle, ~index_t{0}, s.element};  // its index is found at the rebuild
+      c.history.spring_m = s.spring_m;
+      if constexpr (requires { c.history.rolling.angle_rad; }) c.history.rolling.angle_rad = s.rolling_rad;
+      c.touching = true;  // so that it does not take a neighbour's spring as a contact just reached
+      list_.push_back(c);
+    }
+    std::sort(list_.begin(), list_.end(), [](const Contact& a, const Contact& b) {
+      return a.particle_id != b.particle_id ? a.particle_id < b.particle_id : a.element < b.element;
+    });
+    for (std::size_t k = 1; k < list_.size(); ++k)
+      if (list_[k].particle_id == list_[k - 1].particle_id && list_[k].element == list_[k - 1].element)
+        throw input_error("pipe contact springs (particle " + std::to_string(list_[k].particle_id) + ", element " + std::to_string(list_[k].element) + ")",
+                          "given twice", "one spring per particle and element");
+    // nothing is evaluated before the rebuild merges them with the candidates
+    group_start_.assign(1, 0);
+    by_element_start_.assign(elements + 1, 0);
+    by_element_.clear();
+  }
   /// The contacts with their histories and the particles binned near the pipe, for checkpoints.
   template <class Archive>
   void state(Archive& ar) {

@@ -3,6 +3,7 @@
 /// \brief Spheres in structure-of-arrays storage.
 #include <cstdint>
 #include <numeric>
+#include <unordered_map>
 #include <initializer_list>
 #include <vector>
 
@@ -146,6 +147,15 @@ struct ParticleSet {
     for (std::size_t k = 0; k < id.size(); ++k)
       if (id[k] == pid) return static_cast<index_t>(k);
     throw input_error("particle id", static_cast<double>(pid), "an id of an existing particle");
+  }
+
+  /// Each particle's index by its permanent id, for set-up and files (a soil's index_of() is the
+  /// step's own, built at its rebuilds).
+  std::unordered_map<id_t, index_t> indices_by_id() const {
+    std::unordered_map<id_t, index_t> at;
+    at.reserve(id.size());
+    for (std::size_t k = 0; k < id.size(); ++k) at.emplace(id[k], static_cast<index_t>(k));
+    return at;
   }
 
   double max_radius() const { return size() ? radius_m.maxCoeff() : 0.0; }

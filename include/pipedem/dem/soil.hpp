@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
-#include <unordered_map>
 #include <vector>
 
 #include "pipedem/contact/concepts.hpp"
@@ -703,8 +702,7 @@ class Soil {
   /// adopt_contact_springs' wall contacts, each to the wall in its old wall's plane that its
   /// particle touches now, or left out.
   void adopt_wall_contacts() {
-    std::unordered_map<id_t, index_t> index_of_id;
-    for (index_t i = 0; i < particles.size(); ++i) index_of_id.emplace(particles.id[i], i);
+    const auto index_of_id = particles.indices_by_id();
     std::vector<std::uint64_t> keys;
     std::vector<History> histories;
     for (const WallSpring& s : adopted_walls_) {

@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
-#include <unordered_map>
 #include <vector>
 #include <sstream>
 #include <string>
@@ -58,8 +57,7 @@ inline void save_packing(const std::string& path, const ParticleSet& p, const Ve
       << p.mass_kg[k] << ' ' << p.material[i] << '\n';
   }
   if (!springs.empty()) {
-    std::unordered_map<id_t, std::size_t> row_of;
-    for (std::size_t i = 0; i < p.size(); ++i) row_of.emplace(p.id[i], i);
+    auto row_of = p.indices_by_id();
     const auto put = [&](const Vec3& v) { o << ' ' << v.x() << ' ' << v.y() << ' ' << v.z(); };
     const auto known = [&](id_t id) { return row_of.count(id) > 0; };
     o << "contacts " << std::count_if(springs.pairs.begin(), springs.pairs.end(), [&](const PairSpring& s) { return known(s.a) && known(s.b); })
