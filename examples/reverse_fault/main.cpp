@@ -181,7 +181,10 @@ dem::Packing build_packing(const Options& o) {
   examples::PourCheckpoints<BeddingSim> bedding(bed, o.checkpoints, path, bedding_kind);
   std::printf("  the bed on the pipe (held at its ends), in the deposition's physics\n");
   auto bed_report = examples::settle_progress(0.02);
-  const auto b = dem::settle(bed.soil, {.max_time_s = 3.0 * depth_scale, .kinetic_energy_ratio = 1e-5, .unbalanced_force_ratio = 0.02, .min_time_s = 0.1},
+  // closer to rest than the pour: a grain that the local damping lets creep under 1 % of its weight
+  // unbalanced accelerates under the run's dashpots (at 1e-5 / 0.02 the default's run started at a
+  // kinetic energy ratio of 2.4e-4 at 50 ms, at 1e-6 / 0.003 at 2.7e-5; docs/reverse_fault.md)
+  const auto b = dem::settle(bed.soil, {.max_time_s = 3.0 * depth_scale, .kinetic_energy_ratio = 1e-6, .unbalanced_force_ratio = 0.003, .min_time_s = 0.1},
                              [&] { bed.step(); }, [&](const dem::SettleReport& s) { bed_report(s), bedding.observe(s); }, bedding.from());
   bedding.save_if_stopped(b, "while the bed came to rest on the pipe");
   std::printf("\n  at rest on the pipe in %.3f s (%zu steps)%s\n", b.time_s, b.steps, b.converged ? "" : " (not fully at rest)");
