@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzz the two text readers (packing files, parameter files) with AFL++ for SECONDS each (default
+# Fuzz the three text readers (packing files, parameter files, pipe starts) with AFL++ for SECONDS each (default
 # 60), from the seeds in tests/fuzz/corpus/<reader>/. Outside CI: needs the Debian package afl++.
 # Afterwards the new inputs AFL++ kept (minimised with afl-cmin) join the corpus and any crashing
 # input is copied to tests/fuzz/crashes/<reader>-*; test_io replays both in CI.
@@ -10,7 +10,7 @@ command -v afl-fuzz > /dev/null || apt-get install -y afl++
 work=${FUZZ_WORK:-build/fuzz}
 mkdir -p "$work"
 flags="-std=c++20 -O2 -Iinclude -I/usr/include/eigen3"
-for reader in packing parameters; do
+for reader in packing parameters pipe_start; do
   # the GCC plugin (afl-g++-fast) of Debian 12's afl++ 4.04c refuses Debian's own g++ 12.2 ("incompatible
   # versions"); the classic assembler instrumentation (afl-g++) then does the job
   afl-g++-fast $flags -o "$work/fuzz_$reader" tests/fuzz/fuzz_$reader.cpp > /dev/null 2>&1 ||

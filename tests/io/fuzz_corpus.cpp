@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include <pipedem/coupling/pipe_start.hpp>
 #include <pipedem/dem/packing/packing_file.hpp>
 #include <pipedem/io/parameter_file.hpp>
 
@@ -46,6 +47,15 @@ TEST_CASE("fuzz corpus: packing files parse or raise input_error") {
   CHECK(parsed >= 3);  // the seeds two_spheres, empty and tiny are valid
   CHECK(refused >= 1);  // the seed truncated is not
   replay(fuzz_dir / "crashes", "packing-", [](std::istream& in) { (void)pipedem::dem::parse_packing(in); });
+}
+
+TEST_CASE("fuzz corpus: pipe starts parse or raise input_error") {
+  const auto read = [](std::istream& in) { (void)pipedem::coupling::parse_pipe_start(in, "corpus", 3, 10); };  // as the harness reads them
+  const auto [parsed, refused] = replay(fuzz_dir / "corpus" / "pipe_start", "", read);
+  MESSAGE("pipe start corpus: " << parsed << " parsed, " << refused << " refused");
+  CHECK(parsed >= 3);   // the seeds shape_v1, contacts_v2 and no_contacts are valid
+  CHECK(refused >= 1);  // the seed truncated is not
+  replay(fuzz_dir / "crashes", "pipe_start-", read);
 }
 
 TEST_CASE("fuzz corpus: parameter files parse or raise input_error") {

@@ -16,10 +16,12 @@
 ///
 /// Version 1 has no pipe_contacts section. A packing read back numbers its particles' ids by row, so
 /// the springs' particle ids read back are rows, as the packing's own springs are.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -80,12 +82,10 @@ inline void save_pipe_start(const std::string& path, const PipeStart& start, con
   f.commit();
 }
 
-/// \brief The pipe start kept at `path`, or none if there is no such file (a packing saved without
-/// one). Throws input_error naming the file and line of a malformed file, one for a pipe of another
-/// number of nodes than `nodes`, or a spring's particle row outside [0, `particles`).
-inline std::optional<PipeStart> load_pipe_start(const std::string& path, index_t nodes, index_t particles) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
+/// \brief A pipe start read from `in` (save_pipe_start's format; `path` names it in errors). Throws
+/// input_error naming the source and line of a malformed one, one for a pipe of another number of
+/// nodes than `nodes`, or a spring's particle row outside [0, `particles`).
+inline PipeStart parse_pipe_start(std::istream& in, const std::string& path, index_t nodes, index_t particles) {
   std::string line;
   int line_no = 0;
   const auto next = [&] { return ++line_no, static_cast<bool>(std::getline(in, line)); };
@@ -110,7 +110,7 @@ inline std::optional<PipeStart> load_pipe_start(const std::string& path, index_t
   if (!with_contacts) return out;
   if (!next() || !(std::istringstream(line) >> word >> k) || word != "pipe_contacts" || k < 0 || k > 1'000'000'000)
     throw fail("'pipe_contacts k' with 0 <= k <= 1e9");
-  out.contact_springs.reserve(static_cast<std::size_t>(k));
+  out.contact_springs.reserve(static_cast<std::size_t>(std::min<long long>(k, 1 << 16)));  // the count is the file's word, not yet its lines
   for (long long c = 0; c < k; ++c) {
     if (!next()) throw fail(std::to_string(k) + " pipe contact lines, found " + std::to_string(c));
     std::istringstream s(line);
@@ -126,6 +126,14 @@ inline std::optional<PipeStart> load_pipe_start(const std::string& path, index_t
     out.contact_springs.push_back(p);
   }
   return out;
+}
+
+/// \brief The pipe start kept at `path`, or none if there is no such file (a packing saved without
+/// one); parse_pipe_start's errors for a malformed one.
+inline std::optional<PipeStart> load_pipe_start(const std::string& path, index_t nodes, index_t particles) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  return parse_pipe_start(in, path, nodes, particles);
 }
 
 }  // namespace pipedem::coupling
