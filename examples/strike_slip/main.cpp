@@ -238,7 +238,11 @@ RunResult run_scene(const Options& o, const dem::Packing& packing, std::chrono::
   setup.beam_every = o.beam_every;
   // a bedded packing (bed_in) keeps the pipe as its bed bent it, with its contacts' springs; the pour's packing has none
   if (!o.packing.empty())
-    if (auto start = coupling::load_pipe_start(coupling::pipe_start_path(o.packing), elements + 1, packing.particles.size())) setup.start = std::move(*start);
+    if (auto start = coupling::load_pipe_start(coupling::pipe_start_path(o.packing), elements + 1, packing.particles.size())) {
+      std::printf("the pipe starts bent as the bed left it (largest displacement %.3g m, %zu pipe contact springs), the grains with %zu contact springs\n",
+                  start->displacements.cwiseAbs().maxCoeff(), start->contact_springs.size(), packing.springs.pairs.size() + packing.springs.walls.size());
+      setup.start = std::move(*start);
+    }
   sim.set_pipe(setup);
   sim.prepare();
   examples::Checkpoints checkpoints(sim, o.checkpoints, o.out + "/checkpoint.bin");

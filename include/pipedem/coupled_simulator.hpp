@@ -25,6 +25,7 @@
 #include "pipedem/beam/pipe.hpp"
 #include "pipedem/core/none.hpp"
 #include "pipedem/coupling/pipe_contacts.hpp"
+#include "pipedem/coupling/pipe_start.hpp"
 #include "pipedem/dem/soil.hpp"
 #include "pipedem/ground/concepts.hpp"
 #include "pipedem/ground/still.hpp"

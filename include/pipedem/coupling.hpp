@@ -4,5 +4,6 @@
 #include "pipedem/coupling/load_transfer.hpp"
 #include "pipedem/coupling/pipe_contacts.hpp"
 #include "pipedem/coupling/pipe_loads_csv.hpp"
+#include "pipedem/coupling/pipe_spring.hpp"
 #include "pipedem/coupling/pipe_start.hpp"
 #include "pipedem/coupling/pipe_state.hpp"

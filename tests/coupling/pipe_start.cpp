@@ -57,7 +57,9 @@ double largest_gap(const Soil& a, const Soil& b, const std::vector<id_t>& row_of
   return gap;
 }
 
-TEST_CASE("a bed handed on with its pipe's shape and its pipe contacts' springs goes on as the scene it came from") {
+// slow: 1.5 s of settling, 100 s under the sanitizers (the next case adopts springs there too)
+TEST_CASE("a bed handed on with its pipe's shape and its pipe contacts' springs goes on as the scene it came from" *
+          doctest::test_suite("slow")) {
   // The reference is the scene itself going on from where its bed came to rest on the pipe (its
   // grains and pipe still moving a little: ~1e-5 m/s at most, which the scenes handed on lack).
   Soil poured = make_soil();

@@ -8,15 +8,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "pipedem/contact/concepts.hpp"
 #include "pipedem/contact/frictional_force.hpp"
 #include "pipedem/contact/rolling_resistance.hpp"
+#include "pipedem/core/errors.hpp"
 #include "pipedem/core/none.hpp"
 #include "pipedem/coupling/load_transfer.hpp"
-#include "pipedem/coupling/pipe_start.hpp"
+#include "pipedem/coupling/pipe_spring.hpp"
 #include "pipedem/coupling/pipe_state.hpp"
 #include "pipedem/dem/energy_budget.hpp"
 #include "pipedem/dem/particle_set.hpp"

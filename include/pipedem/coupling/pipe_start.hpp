@@ -29,19 +29,11 @@
 
 #include "pipedem/core/errors.hpp"
 #include "pipedem/core/types.hpp"
+#include "pipedem/coupling/pipe_spring.hpp"
 #include "pipedem/dem/particle_set.hpp"
 #include "pipedem/io/atomic_file.hpp"
 
 namespace pipedem::coupling {
-
-/// One particle-pipe contact's springs: the particle's id, the element it touches, the tangential
-/// spring's elongation of the particle against the pipe [m] and the rolling spring's angle [rad]
-/// (zero without a rolling model).
-struct PipeSpring {
-  id_t particle = 0;
-  std::uint32_t element = 0;
-  Vec3 spring_m = Vec3::Zero(), rolling_rad = Vec3::Zero();
-};
 
 /// A pipe's start: its shape (6 per node, as a pipe's displacements(); empty: straight) and its
 /// contacts' springs (PipeContacts::springs(); empty: every contact starts from zero).
