@@ -20,6 +20,7 @@
 #include "pipedem/coupling/load_transfer.hpp"
 #include "pipedem/coupling/pipe_spring.hpp"
 #include "pipedem/coupling/pipe_state.hpp"
+#include "pipedem/dem/contact_springs.hpp"
 #include "pipedem/dem/energy_budget.hpp"
 #include "pipedem/dem/particle_set.hpp"
 #include "pipedem/integrate/critical_time_step.hpp"
@@ -191,10 +192,8 @@ class PipeContacts {
   std::vector<PipeSpring> springs() const {
     std::vector<PipeSpring> out;
     for (const auto& c : list_) {
-      if (!c.touching) continue;
-      PipeSpring s{c.particle_id, c.element, c.history.spring_m, Vec3::Zero()};
-      if constexpr (requires { c.history.rolling.angle_rad; }) s.rolling_rad = c.history.rolling.angle_rad;
-      if (s.spring_m.squaredNorm() > 0.0 || s.rolling_rad.squaredNorm() > 0.0) out.push_back(s);
+      if (c.touching && dem::holds_springs(c.history))
+        out.push_back({c.particle_id, c.element, c.history.spring_m, dem::rolling_angle_of(c.history)});
     }
     return out;
   }
@@ -211,7 +210,7 @@ class PipeContacts {
       if (!s.spring_m.allFinite() || !s.rolling_rad.allFinite()) throw input_error("pipe contact spring", "not finite", "finite springs");
       Contact c{s.particle, ~index_t{0}, s.element};  // its index is found at the rebuild
       c.history.spring_m = s.spring_m;
-      if constexpr (requires { c.history.rolling.angle_rad; }) c.history.rolling.angle_rad = s.rolling_rad;
+      dem::set_rolling_angle(c.history, s.rolling_rad);
       c.touching = true;  // so that it does not take a neighbour's spring as a contact just reached
       list_.push_back(c);
     }

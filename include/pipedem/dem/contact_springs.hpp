@@ -33,4 +33,22 @@ struct ContactSprings {
   bool empty() const { return pairs.empty() && walls.empty(); }
 };
 
+/// A contact history's rolling angle [rad]: zero for one without (no rolling model). For the
+/// soil's and the pipe contacts' histories alike (a tangential spring_m, a rolling member).
+template <class History>
+Vec3 rolling_angle_of(const History& h) {
+  if constexpr (requires { h.rolling.angle_rad; }) return h.rolling.angle_rad;
+  else return Vec3::Zero();
+}
+/// Set a history's rolling angle [rad], where it keeps one.
+template <class History>
+void set_rolling_angle(History& h, [[maybe_unused]] const Vec3& angle_rad) {
+  if constexpr (requires { h.rolling.angle_rad; }) h.rolling.angle_rad = angle_rad;
+}
+/// Whether a history holds a spring worth carrying to another scene.
+template <class History>
+bool holds_springs(const History& h) {
+  return h.spring_m.squaredNorm() > 0.0 || rolling_angle_of(h).squaredNorm() > 0.0;
+}
+
 }  // namespace pipedem::dem

@@ -419,22 +419,17 @@ class Soil {
   /// walls by their planes), for a packing to keep (dem::save_packing).
   ContactSprings contact_springs() const {
     ContactSprings out;
-    const auto rolling_of = [](const History& h) {
-      if constexpr (requires { h.rolling.angle_rad; }) return Vec3(h.rolling.angle_rad);
-      else return Vec3(Vec3::Zero());
-    };
-    const auto holds = [&](const History& h) { return h.spring_m.squaredNorm() > 0.0 || rolling_of(h).squaredNorm() > 0.0; };
     for (std::size_t q = 0; q < pp_.size(); ++q) {
       const History& h = pp_.history[q];
-      if (!holds(h)) continue;
+      if (!holds_springs(h)) continue;
       const auto [i, j] = pp_.pairs[q];  // oriented by id (rebuild): a < b
-      out.pairs.push_back({particles.id[i], particles.id[j], h.spring_m, rolling_of(h)});
+      out.pairs.push_back({particles.id[i], particles.id[j], h.spring_m, rolling_angle_of(h)});
     }
     for (std::size_t q = 0; q < wp_.size(); ++q) {
       const History& h = wp_.history[q];
-      if (!holds(h)) continue;
+      if (!holds_springs(h)) continue;
       const auto [i, w] = wp_.pairs[q];
-      out.walls.push_back({particles.id[i], walls[w].normal, walls[w].point_m, h.spring_m, rolling_of(h)});
+      out.walls.push_back({particles.id[i], walls[w].normal, walls[w].point_m, h.spring_m, rolling_angle_of(h)});
     }
     return out;
   }
@@ -724,10 +719,10 @@ class Soil {
   }
   /// A contact's history with these springs (the rolling angle left out without a rolling model
   /// that keeps one).
-  static History history_of(const Vec3& spring_m, [[maybe_unused]] const Vec3& rolling_rad) {
+  static History history_of(const Vec3& spring_m, const Vec3& rolling_rad) {
     History h;
     h.spring_m = spring_m;
-    if constexpr (requires { h.rolling.angle_rad; }) h.rolling.angle_rad = rolling_rad;
+    set_rolling_angle(h, rolling_rad);
     return h;
   }
 
