@@ -73,6 +73,11 @@ add_test(NAME example_axial_pullout_pour_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/pour_resume_test.sh $<TARGET_FILE:axial_pullout>
                  ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/pour_resume_test "packing (|radius expansion:|pressure on the pipe|the pipe let down"
                  --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01 --d-min 0.04 --d-max 0.06)
+# a run from the packing file another run built and saved equals that run, byte for byte
+add_test(NAME example_axial_pullout_packing_reuse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/packing_reuse_test.sh $<TARGET_FILE:axial_pullout>
+                 ${CMAKE_CURRENT_BINARY_DIR}/axial_pullout/packing_reuse_test pullout.csv,radial_pressure.csv
+                 --length 0.2 --width 0.8 --bedding 0.35 --cover 0.5 --pull 0.01 --d-min 0.04 --d-max 0.06)
 
 add_executable(strike_slip strike_slip/main.cpp)
 target_link_libraries(strike_slip PRIVATE pipedem::pipedem pipedem_warnings)
@@ -80,6 +85,11 @@ set_target_properties(strike_slip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CU
 # the direction at a tiny size: tension at least 10 % above compression, the largest force growing with slip
 add_test(NAME example_strike_slip COMMAND strike_slip --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02 --check --energy
          --out ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/test_out)
+# a run from the packing file another run built and saved equals that run, byte for byte
+add_test(NAME example_strike_slip_packing_reuse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/packing_reuse_test.sh $<TARGET_FILE:strike_slip>
+                 ${CMAKE_CURRENT_BINARY_DIR}/strike_slip/packing_reuse_test strike_slip.csv,profile.csv,node_force_displacement.csv
+                 --width 0.2 --height 0.14 --grain-d 0.02 --slip 0.02)
 # SIGINT writes a checkpoint and exits cleanly; the resumed run ends where an uninterrupted one does
 add_test(NAME example_strike_slip_interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/strike_slip/interrupt_test.sh $<TARGET_FILE:strike_slip>
@@ -111,6 +121,11 @@ add_test(NAME example_geohazards_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:geohazards>
                  ${CMAKE_CURRENT_BINARY_DIR}/geohazards/resume_test checkpoint.bin profile_end_total.csv,profile_end.csv,geohazards.csv,geohazards.pvd,pipe.pvd
                  --width 0.18 --d-min 0.026 --d-max 0.032 --uplift 0.02 --checkpoint-every 0.07)
+# a run from the packing file another run built and saved equals that run, byte for byte
+add_test(NAME example_geohazards_packing_reuse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/packing_reuse_test.sh $<TARGET_FILE:geohazards>
+                 ${CMAKE_CURRENT_BINARY_DIR}/geohazards/packing_reuse_test profile_end_total.csv,profile_end.csv,geohazards.csv
+                 --width 0.18 --d-min 0.026 --d-max 0.032 --uplift 0.02)
 
 # what a scene does not need is left out of its binary: the settle scene includes pipedem.hpp whole
 # but links no beam code (strike_slip is the control that must carry some)

@@ -327,11 +327,9 @@ dem::Packing build_packing(const Options& o) {
               2e3 * p.min_radius(), 2e3 * p.max_radius(), top - lo_moved.z(),
               1.0 - v / (o.length_m * o.width_m * (top - lo_moved.z()) - pipe_volume), coordination,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  p.velocity_mps.setZero();
-  p.spin_radps.setZero();
   dem::save_packing(o.out + "/packing.txt", p, lo_moved, hi_moved);
   letting.done();
-  return {p, lo_moved, hi_moved};
+  return dem::load_packing(o.out + "/packing.txt");  // as a run with --packing reads it: the same bits either way
 }
 
 /// Mean normal pressure on the pipe in 16 sectors around it [Pa]; sector 0 at the +y springline,

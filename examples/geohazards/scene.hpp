@@ -160,7 +160,7 @@ inline dem::Packing build_packing(const Options& o) {
               p.size(), n, coordination, grain_density, bulk_density, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
   checkpoints.done();
-  return {p, lo, hi};
+  return dem::load_packing(o.out + "/packing.txt");  // as a run with --packing reads it: the same bits either way
 }
 
 }  // namespace geohazards

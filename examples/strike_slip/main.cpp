@@ -171,13 +171,11 @@ dem::Packing build_packing(const Options& o) {
   p.erase_if([&](index_t i) { return p.position_m(2, i) > o.height_m; });
   dem::remove_inside(p, {Vec3(0, 0, pipe_z(o)), Vec3(1, 0, pipe_z(o)), 0.5 * pipe_d});
   const double n = dem::porosity(p, Vec3(lo.x() + 0.05, lo.y(), 0.01), Vec3(hi.x() - 0.05, hi.y(), pipe_z(o) - 0.5 * pipe_d - 0.01));
-  p.velocity_mps.setZero();
-  p.spin_radps.setZero();
   std::printf("  ground: %zu grains, porosity %.3f below the pipe, coordination %.2f, %.0f s\n", p.size(), n, coordination,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   dem::save_packing(o.out + "/packing.txt", p, lo, hi);
   checkpoints.done();
-  return {p, lo, hi};
+  return dem::load_packing(o.out + "/packing.txt");  // as a run with --packing reads it: the same bits either way
 }
 
 /// The extreme fibre strains along the pipe (crown, invert and both springlines), over all of it
