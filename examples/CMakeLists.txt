@@ -13,13 +13,15 @@ add_test(NAME example_soil_springs COMMAND soil_springs --elements-002 56 --elem
 add_executable(fault_types fault_types/main.cpp)
 target_link_libraries(fault_types PRIVATE pipedem::pipedem pipedem_warnings)
 set_target_properties(fault_types PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fault_types)
-add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3 --check
+# (the fault at a fixed 0.15 s: the direction is under test, not the ground's rest)
+add_test(NAME example_fault_types COMMAND fault_types --scale 0.06 --settle 0.15 --settle-max 0.15 --offset 0.03 --burial 0.3 --check
          --out ${CMAKE_CURRENT_BINARY_DIR}/fault_types/test_out)
-# resumed from a checkpoint taken after the friction is switched on, the run ends where it would have
+# resumed from a checkpoint taken after the friction is switched on, while the run waits for the
+# ground to come to rest (at most 0.3 s), the run ends where it would have
 add_test(NAME example_fault_types_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/common/resume_test.sh $<TARGET_FILE:fault_types>
                  ${CMAKE_CURRENT_BINARY_DIR}/fault_types/resume_test checkpoint.bin profile_dem.csv,fault_types.csv,node_force_displacement.csv,fault_types.pvd,pipe.pvd
-                 --scale 0.06 --settle 0.15 --offset 0.03 --burial 0.3 --checkpoint-every 0.1)
+                 --scale 0.06 --settle 0.15 --settle-max 0.3 --offset 0.03 --burial 0.3 --checkpoint-every 0.1)
 
 add_executable(reverse_fault reverse_fault/main.cpp)
 target_link_libraries(reverse_fault PRIVATE pipedem::pipedem pipedem_warnings)

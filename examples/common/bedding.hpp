@@ -20,7 +20,8 @@ namespace examples {
 /// (dem::rest_ratios), checked every 5 ms of simulated time. The pours' 1e-5 is not used: under
 /// dashpots alone (no local damping) paper 000's ctest bed stays at 2e-5 to 1e-4 from 0.5 s to 1 s.
 /// `observe` and `every` are the run's observer (run_until's). A resumed run goes on where it was
-/// (the checkpoint holds the start); a signal leaves the simulator stopped().
+/// (the checkpoint holds the start); a signal leaves the simulator stopped(). An empty
+/// `bedded_path` saves nothing.
 template <class Sim, class Observe>
 void bed_in(Sim& sim, double min_s, const Observe& observe, std::size_t every, const std::string& bedded_path,
             const pipedem::Vec3& lo_m, const pipedem::Vec3& hi_m) {
@@ -36,6 +37,10 @@ void bed_in(Sim& sim, double min_s, const Observe& observe, std::size_t every, c
     std::fflush(stdout);
     if (sim.time_s() >= min_s - half_step && ke < 1e-4 && unbalanced < 0.02) {
       if (still()) sim.start_ground_at(sim.time_s());
+      if (bedded_path.empty()) {  // nothing saved: the scene builds its bed anew each time
+        std::printf("\n  the ground sets off at t = %.3f s, the bed at rest\n", sim.time_s());
+        return;
+      }
       pipedem::dem::save_packing(bedded_path, sim.soil.particles, lo_m, hi_m, sim.soil.contact_springs());  // with the springs that hold it
       if constexpr (Sim::has_pipe)  // and the pipe as it bent it, with its contacts' springs
         pipedem::coupling::save_pipe_start(pipedem::coupling::pipe_start_path(bedded_path),

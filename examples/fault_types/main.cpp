@@ -2,7 +2,7 @@
 // across a vertical, reverse or normal fault, beside the ALA spring baseline of the same scene.
 //
 //   fault_types [--fault vertical|reverse|normal] [--scale 0.2] [--burial 0.6] [--offset 0.15]
-//               [--settle 0.8] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
+//               [--settle 0.8] [--settle-max 2] [--out out/fault_types] [--vtk-every 0.05] [--dt-fraction 0.2]
 //               [--beam-every 0] [--grain-d 0.04] [--seed 2] [--threads N] [--full] [--batch] [--check]
 //               [--check-error] [--checkpoint-every S] [--resume CHECKPOINT] [--dry-run]
 //
@@ -23,6 +23,10 @@
 // options (the grains' start is the same every time; the checkpoint holds the observer's series,
 // peaks and frame list too: the outputs are those of a run never stopped, in this --out or another).
 // --dry-run prints the case's parameters (its grains placed, before they settle) and stops.
+// The grains settle without friction for the first half of --settle and with it after; the fault
+// sets off once the ground is at rest (paper 002 sec. 2.4: "after confirming that the motion of the
+// spherical elements was sufficiently settled"), at --settle at the earliest and --settle-max at the
+// latest (examples/common/bedding.hpp; --settle-max equal to --settle: a fixed start).
 #include <cstdio>
 #include <algorithm>
 #include <chrono>
@@ -35,6 +39,7 @@
 
 #include <pipedem/pipedem.hpp>
 
+#include "../common/bedding.hpp"
 #include "../common/checkpoints.hpp"
 #include "../common/cli.hpp"
 #include "../common/frames.hpp"
@@ -49,7 +54,10 @@ using SpringPipe = beam::Pipe<beam::EulerBernoulli, beam::LinearElastic, beam::S
 
 struct Options {
   std::string fault = "reverse", out = "out/fault_types";
-  double scale = 0.2, burial_m = 0.6, offset_m = 0.15, settle_s = 0.8, vtk_every_s = 0.05, dt_fraction = 0.2;
+  double scale = 0.2, burial_m = 0.6, offset_m = 0.15, vtk_every_s = 0.05, dt_fraction = 0.2;
+  /// friction on at half of settle_s; the fault sets off once the ground is at rest, at settle_s
+  /// at the earliest and settle_max_s at the latest [s]
+  double settle_s = 0.8, settle_max_s = 2.0;
   double grain_d_m = 0.040;  ///< paper 002's 4 cm; other sizes for the grain-size sweep (bench/diameter_sweep.sh)
   unsigned seed = 2;         ///< the lattice's jitter (an ensemble of packings)
   int beam_every = 0;  ///< DEM steps per pipe step; 0: automatic
@@ -132,9 +140,10 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   sim.prepare();
   const auto n = sim.soil.particles.size();
   std::printf("fault_types (paper 002, %s fault, scale %.2f): box %.2f x %.2f m, %zu grains of %.0f mm, pipe D %.3f m at z = %.2f m "
-              "(burial %.2f m), %d elements, offset %.2f m at 0.5 m/s after %.2f s of settling, dt %.3g s, pipe every %d steps\n",
+              "(burial %.2f m), %d elements, offset %.2f m at 0.5 m/s once the ground is at rest (%.2f-%.2f s of settling), dt %.3g s, "
+              "pipe every %d steps\n",
               o.fault.c_str(), o.full ? 1.0 : o.scale, length, width, n, 1000 * o.grain_d_m, pipe_d, pipe_z, o.burial_m, elements,
-              o.offset_m, o.settle_s, sim.soil.dt_s(), sim.beam_every());
+              o.offset_m, o.settle_s, o.settle_max_s, sim.soil.dt_s(), sim.beam_every());
   std::fflush(stdout);
   if (o.dry_run) return {};
   std::filesystem::create_directories(o.out);
@@ -180,10 +189,6 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   checkpoints.track(series, frames, node_history, ground, measured);
   auto observe = [&](const auto& s) {
     if (!friction_on && s.time_s() >= 0.5 * o.settle_s) switch_friction_on();
-    if (!measured && s.time_s() >= o.settle_s) {
-      ground = measure_ground(s);
-      measured = true;
-    }
     const auto prof = beam::pipe_profile(s.pipe());
     double mmax = -1e300, mmin = 1e300, nmax = -1e300, nmin = 1e300, up = -1e300;
     for (const auto& q : prof) {
@@ -203,7 +208,14 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
     checkpoints.observe(s);
   };
   try {
-    sim.run_until(fault.duration_s() + 0.05, observe, every, true);
+    // the ground let come to rest (at least --settle, at most --settle-max), then measured for the
+    // springs, then the fault (a resumed run past the start has both in its checkpoint)
+    examples::bed_in(sim, o.settle_s, observe, every, "", lo, hi);
+    if (!sim.stopped() && !measured) {
+      ground = measure_ground(sim);
+      measured = true;
+    }
+    if (!sim.stopped()) sim.run_until(sim.ground().duration_s() + 0.05, observe, every, true);
   } catch (const instability_error& e) {
     series.write();
     throw;
@@ -238,7 +250,7 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
               1.0 - bulk / grain_density, ground.coordination, top, burial);
   auto springs = soil::Springs::ala({pipe_d, std::max(burial, 0.5 * pipe_d), bulk * 9.81, phi_deg});
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);
-  baseline.run((fault.duration_s() - o.settle_s) / 60.0, {}, fault.duration_s());
+  baseline.run((fault.duration_s() - fault.offset.start_s) / 60.0, {}, fault.duration_s());  // its own clock: the fault as built
   beam::write_pipe_profile(o.out + "/profile_springs.csv", baseline.pipe());
   const double near = 0.15 * length;  // 2.1 m at full scale
   CaseResult result{peaks_of(sim.pipe(), 0.5 * length, near), peaks_of(baseline.pipe(), 0.5 * length, near), n, 0.0};
@@ -273,7 +285,7 @@ CaseResult run_case(Options o, const std::string& fault, double burial) {
   if (!(o.burial_m > 0.5 * pipe_d && o.burial_m < height - 0.5 * pipe_d - 0.02))
     throw input_error("--burial", o.burial_m, "between the pipe radius and the ground height less the radius and 2 cm");
   const double pipe_z = height - o.burial_m;
-  const ground::Ramp ramp{0.5, o.offset_m, o.settle_s};
+  const ground::Ramp ramp{0.5, o.offset_m, std::max(o.settle_s, o.settle_max_s)};  // the latest start; bed_in moves it to the rest
   if (fault == "vertical") return run(o, ground::VerticalDislocation{0.5 * length, ramp}, length, width, height, pipe_z);
   if (fault == "reverse" || fault == "normal")
     return run(o, ground::DipSlip{0.5 * length, pipe_z, 45.0, fault == "reverse" ? ground::Sense::reverse : ground::Sense::normal, ramp},
@@ -293,6 +305,7 @@ int main(int argc, char** argv) {
       else if (key == "--burial") o.burial_m = args.number();
       else if (key == "--offset") o.offset_m = args.number();
       else if (key == "--settle") o.settle_s = args.number();
+      else if (key == "--settle-max") o.settle_max_s = args.number();
       else if (key == "--out") o.out = args.value();
       else if (key == "--vtk-every") o.vtk_every_s = args.number();
       else if (key == "--full") o.full = true;
@@ -307,7 +320,7 @@ int main(int argc, char** argv) {
       else if (key == "--threads") args.threads();
       else if (o.checkpoints.read(args)) continue;
       else
-        throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --out, --vtk-every, --dt-fraction, --beam-every, "
+        throw input_error("option", key, "--fault, --scale, --burial, --offset, --settle, --settle-max, --out, --vtk-every, --dt-fraction, --beam-every, "
                                          "--grain-d, --seed, --threads, --full, --batch, --check, --check-error, --dry-run, --checkpoint-every, --resume");
     }
     if (o.full) {
@@ -317,6 +330,8 @@ int main(int argc, char** argv) {
     check::in_range("--scale", o.scale, 0.05, 1.0, "[0.05, 1]");
     check::in_range("--grain-d", o.grain_d_m, 0.01, 0.08, "[0.01, 0.08] m");
     check::in_range("--dt-fraction", o.dt_fraction, 1e-3, 0.9, "[0.001, 0.9] of the stable limit");
+    check::non_negative("--settle", o.settle_s);
+    check::non_negative("--settle-max", o.settle_max_s);
     if (o.batch && !o.checkpoints.resume.empty())
       throw input_error("--resume", o.checkpoints.resume, "one case (--fault, --burial), not --batch: a batch case resumes on its own");
     if (o.batch && o.dry_run) throw input_error("--dry-run", "with --batch", "one case (--fault, --burial)");
