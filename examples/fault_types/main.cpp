@@ -169,7 +169,6 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   const double r_pipe = 0.5 * pipe_d;
   struct GroundState {
     double bulk_kgpm3 = 0, top_m = 0, coordination = 0;
-    bool at_end = false;  ///< measured at the end (the run never observed the fault's start)
   };
   auto measure_ground = [&](const auto& s) {
     double solid = 0, volume = 0;
@@ -231,11 +230,8 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   beam::write_pipe_profile(o.out + "/profile_dem.csv", sim.pipe());
   coupling::write_pipe_loads(o.out + "/pipe_loads.csv", sim);
 
-  // the spring baseline of the same scene, on the ground measured as the fault started
-  if (!measured) {
-    ground = measure_ground(sim);
-    ground.at_end = true;
-  }
+  // the spring baseline of the same scene, on the ground measured as the fault started (before it,
+  // once the ground came to rest: every run that gets here has measured it)
   const double bulk = ground.bulk_kgpm3, top = ground.top_m;
   std::size_t outside = 0;
   for (index_t i = 0; i < n; ++i) {
@@ -244,10 +240,9 @@ CaseResult run(const Options& o, const G& fault, double length, double width, do
   }
   std::printf("grains outside the container at the end: %zu of %zu\n", outside, n);
   const double burial = top - pipe_z;
-  std::printf("settled ground%s: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), coordination %.2f, surface at z = %.3f m, "
-              "burial %.3f m\n",
-              ground.at_end ? " (measured at the end: the run never observed the settled state)" : " as the fault started", bulk,
-              1.0 - bulk / grain_density, ground.coordination, top, burial);
+  std::printf("settled ground as the fault started: bulk density %.0f kg/m^3 (porosity %.3f; paper 002: 0.490), coordination %.2f, "
+              "surface at z = %.3f m, burial %.3f m\n",
+              bulk, 1.0 - bulk / grain_density, ground.coordination, top, burial);
   auto springs = soil::Springs::ala({pipe_d, std::max(burial, 0.5 * pipe_d), bulk * 9.81, phi_deg});
   Simulator<soil::Springs, SpringPipe, G> baseline(springs, model, hdpe, fault);
   baseline.run((fault.duration_s() - fault.offset.start_s) / 60.0, {}, fault.duration_s());  // its own clock: the fault as built
